@@ -1,0 +1,34 @@
+// HTK-style errors: a chain of "ERROR [+code]  Function: message" frames.
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ghtk {
+
+struct ErrorFrame {
+  int code;          // HTK error number, e.g. 6510
+  std::string text;  // "Function: message"
+};
+
+// Thrown by library code on bad input; tools print it HTK's way and exit
+// nonzero. Callers that add context append an outer frame and rethrow.
+class HtkError : public std::runtime_error {
+ public:
+  HtkError(int code, const std::string& text);
+  int code() const { return frames_.back().code; }
+  const std::vector<ErrorFrame>& frames() const { return frames_; }
+  // Adds an outer frame (printed after the inner ones, as HTK does).
+  HtkError& wrap(int code, const std::string& text);
+
+ private:
+  std::vector<ErrorFrame> frames_;
+};
+
+[[noreturn]] void raise(int code, const std::string& text);
+
+// Formats every frame as HTK prints it: "  ERROR [+code]  text" lines, then
+// " FATAL ERROR - Terminating program TOOL".
+std::string format_fatal(const HtkError& e, const std::string& tool);
+
+}  // namespace ghtk

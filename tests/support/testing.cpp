@@ -1,0 +1,58 @@
+#include "tests/support/testing.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace ghtk::test {
+
+std::string golden(const std::string& rel) { return std::string(GOLDEN_DIR) + "/" + rel; }
+std::string tool(const std::string& name) { return std::string(TOOL_DIR) + "/" + name; }
+std::string source(const std::string& rel) { return std::string(SOURCE_DIR) + "/" + rel; }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const std::string& path, const std::string& data) {
+  std::ofstream out(path, std::ios::binary);
+  out << data;
+}
+
+RunResult run(const std::string& command, const std::string& cwd) {
+  TempDir capture;
+  std::string out = capture / "out", err = capture / "err";
+  std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "( " + command + " ) >'" +
+                    out + "' 2>'" + err + "' </dev/null";
+  int st = std::system(cmd.c_str());
+  RunResult r;
+  if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
+  else if (WIFSIGNALED(st)) r.status = 128 + WTERMSIG(st);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+TempDir::TempDir() {
+  std::string templ = (std::filesystem::temp_directory_path() / "ghtk_test_XXXXXX").string();
+  if (!::mkdtemp(templ.data())) throw std::runtime_error("mkdtemp failed");
+  path_ = templ;
+}
+
+TempDir::~TempDir() {
+  if (!std::getenv("GHTK_KEEP_TMP")) {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+}
+
+}  // namespace ghtk::test

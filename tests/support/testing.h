@@ -1,0 +1,40 @@
+// Shared helpers for the tests: golden-data paths, running our tools as a
+// recipe would, temporary directories.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace ghtk::test {
+
+// ../shared/htk-golden/<rel>
+std::string golden(const std::string& rel);
+// build/bin/<tool>
+std::string tool(const std::string& name);
+// SOURCE_DIR/<rel>
+std::string source(const std::string& rel);
+
+std::string slurp(const std::string& path);
+void spit(const std::string& path, const std::string& data);
+
+struct RunResult {
+  int status = -1;  // exit status (128+signal if killed)
+  std::string out, err;
+};
+// Runs a shell command line in directory cwd ("" = current), capturing
+// stdout and stderr.
+RunResult run(const std::string& command, const std::string& cwd = "");
+
+// A fresh empty directory under the system temp dir, removed at exit of
+// the test unless GHTK_KEEP_TMP is set.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::string& path() const { return path_; }
+  std::string operator/(const std::string& rel) const { return path_ + "/" + rel; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace ghtk::test
