@@ -32,13 +32,16 @@ ghtk_library(htkio Eigen3::Eigen Boost::program_options Threads::Threads)
 target_include_directories(htkio PUBLIC ${CMAKE_SOURCE_DIR})
 ghtk_library(hmmdefs htkio)
 ghtk_library(lattice hmmdefs htkio)
+# The paper's own pieces: glove simulator, feature mapping, segmentation
+# metrics and the report (SVG, HTML).
+ghtk_library(grasp lattice hmmdefs htkio)
 
 # One executable per bin/NAME.cpp, named NAME (HList, HCopy, ...).
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bin/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(tool ${src} NAME_WE)
   add_executable(${tool} ${src})
-  target_link_libraries(${tool} PRIVATE lattice hmmdefs htkio)
+  target_link_libraries(${tool} PRIVATE grasp lattice hmmdefs htkio)
   set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   list(APPEND TOOL_TARGETS ${tool})
 endforeach()
@@ -48,7 +51,7 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(b ${src} NAME_WE)
   add_executable(${b} ${src})
-  target_link_libraries(${b} PRIVATE lattice hmmdefs htkio)
+  target_link_libraries(${b} PRIVATE grasp lattice hmmdefs htkio)
   set_target_properties(${b} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
 
@@ -60,7 +63,7 @@ set(GOLDEN_DIR ${CMAKE_SOURCE_DIR}/../shared/htk-golden CACHE PATH "HTK 3.4.1 go
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
 file(GLOB TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
 add_library(testsupport STATIC ${TEST_SUPPORT})
-target_link_libraries(testsupport PUBLIC lattice hmmdefs htkio GTest::gtest)
+target_link_libraries(testsupport PUBLIC grasp lattice hmmdefs htkio GTest::gtest)
 target_compile_definitions(testsupport PUBLIC
   GOLDEN_DIR="${GOLDEN_DIR}"
   TOOL_DIR="${CMAKE_BINARY_DIR}/bin"
