@@ -59,7 +59,13 @@ struct SlfWriteOptions {
   bool times = false, variants = false, tags = false;
   bool lm = false, acoustic = false, pron = false, align = false;
   bool sort = true;  // HTK sorts nodes by time and links by end then start
+  bool binary = false;  // numeric fields as NAME~ and 4 big-endian bytes (HParse -b)
 };
+
+// A word as HTK writes it in lattices and dictionaries (ReWriteString with
+// the escape character): backslashes and a leading quote are escaped,
+// unprintable bytes written as \ooo.
+std::string slf_escape(const std::string& s);
 
 Lattice read_slf(const std::string& path);  // HtkError with file and line on bad input
 Lattice parse_slf(const std::string& text, const std::string& origin);
