@@ -1,8 +1,12 @@
 // Shared helpers for the tests: golden-data paths, running our tools as a
 // recipe would, temporary directories.
 #pragma once
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
+
+#include "htkio/error.h"
 
 namespace ghtk::test {
 
@@ -23,6 +27,19 @@ struct RunResult {
 // Runs a shell command line in directory cwd ("" = current), capturing
 // stdout and stderr.
 RunResult run(const std::string& command, const std::string& cwd = "");
+
+// The HtkError that f() throws; a test failure (and error code 0) when it
+// throws none.
+template <class F>
+HtkError expect_htk_error(F&& f) {
+  try {
+    f();
+  } catch (const HtkError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no HtkError thrown";
+  return HtkError(0, "none");
+}
 
 // A fresh empty directory under the system temp dir, removed at exit of
 // the test unless GHTK_KEEP_TMP is set.
