@@ -70,6 +70,13 @@ ParmKind target_kind(ParmKind src, const Config& cfg);
 // Throws 6322 when the conversion is not possible; name is used in messages.
 Observations convert_observations(const Observations& src, ParmKind target, const Config& cfg,
                                   const std::string& name);
+// The same conversion without the _N step: the table HParm holds, whose
+// rows still contain the static energy (kind keeps _N). HList splits these
+// rows into streams.
+Observations convert_table(const Observations& src, ParmKind target, const Config& cfg,
+                           const std::string& name);
+// Column of a table row that _N suppresses (-1 if none).
+int null_energy_column(ParmKind kind, int table_dim);
 
 // Reads a parameter file as HParm does for a tool: read_parm_source then
 // conversion to target_kind(). Also accepts SOURCEFORMAT = CSV (see

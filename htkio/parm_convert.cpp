@@ -7,63 +7,11 @@
 
 #include "htkio/error.h"
 #include "htkio/parm.h"
+#include "htkio/parm_layout.h"
 #include "htkio/strings.h"
 
 namespace ghtk {
 namespace {
-
-// HTK's FindSpans: positions of statics, c0, energy, deltas, accs, thirds in
-// a vector of `size` components of kind k (-1 where absent).
-struct Spans {
-  int s[10];
-};
-Spans find_spans(ParmKind k, int size) {
-  Spans sp;
-  std::fill(sp.s, sp.s + 10, -1);
-  int en = 0, del = 0, acc = 0, c0 = 0, third = 0;
-  if (has(k, HASTHIRD))
-    third = acc = del = size / 4;
-  else if (has(k, HASACCS))
-    acc = del = size / 3;
-  else if (has(k, HASDELTA))
-    del = size / 2;
-  if (has(k, HASENERGY)) ++en;
-  if (has(k, HASZEROC)) ++c0;
-  int stat = size - c0 - en - del - acc - third;
-  if (stat > 0) { sp.s[0] = 0; sp.s[1] = stat - 1; }
-  if (c0 > 0) sp.s[2] = stat;
-  if (en > 0) sp.s[3] = stat + c0;
-  if (del > 0) { sp.s[4] = stat + c0 + en; sp.s[5] = stat + c0 + en + del - 1; }
-  if (acc > 0) { sp.s[6] = stat + c0 + en + del; sp.s[7] = stat + c0 + en + del + acc - 1; }
-  if (third > 0) { sp.s[8] = stat + c0 + en + del + acc; sp.s[9] = sp.s[8] + third - 1; }
-  return sp;
-}
-
-int total_comps(int n_static, ParmKind k) {
-  int n = n_static + has(k, HASENERGY) + has(k, HASZEROC);
-  int x = n;
-  if (has(k, HASDELTA)) {
-    n += x;
-    if (has(k, HASACCS)) {
-      n += x;
-      if (has(k, HASTHIRD)) n += x;
-    }
-  }
-  return n;
-}
-
-int num_energy(ParmKind k) {
-  if (!has(k, HASENERGY | HASZEROC)) return 0;
-  int e = 1;
-  if (has(k, HASDELTA)) {
-    ++e;
-    if (has(k, HASACCS)) {
-      ++e;
-      if (has(k, HASTHIRD)) ++e;
-    }
-  }
-  return e;
-}
 
 // HTK's ValidConversion table: which base kinds can be coded from which.
 bool valid_conversion(ParmKind src, ParmKind tgt) {
@@ -133,8 +81,8 @@ int window(const Config& cfg, const char* name, const std::string& file) {
 
 }  // namespace
 
-Observations convert_observations(const Observations& src, ParmKind tgt, const Config& cfg,
-                                  const std::string& name) {
+Observations convert_table(const Observations& src, ParmKind tgt, const Config& cfg,
+                           const std::string& name) {
   ParmKind cur = src.kind;
   if (!valid_conversion(cur, tgt))
     raise(6322, strf("FillTabFromParm: cannot convert %s to %s in File %s",
@@ -143,7 +91,7 @@ Observations convert_observations(const Observations& src, ParmKind tgt, const C
   out.kind = tgt;
   out.sample_period = src.sample_period;
   // Same kind (ignoring _N): the frames are used as stored.
-  if ((cur & ~HASNULLE) == (tgt & ~HASNULLE) && !has(tgt, HASNULLE)) {
+  if ((cur & ~HASNULLE) == (tgt & ~HASNULLE)) {
     out.data = src.data;
     return out;
   }
@@ -213,17 +161,27 @@ Observations convert_observations(const Observations& src, ParmKind tgt, const C
     if (has(tgt, HASZEROC) && !has(cur, HASNULLE)) ++d;
     zero_mean(m, d);
   }
-  // _N: the observation drops the static energy (or c0).
-  if (has(tgt, HASNULLE) && has(tgt, HASENERGY | HASZEROC)) {
-    const int skip = tgt_used / num_energy(tgt) - 1;
-    FrameMatrix e(n, tgt_used - 1);
-    e.leftCols(skip) = m.leftCols(skip);
-    e.rightCols(tgt_used - 1 - skip) = m.rightCols(tgt_used - 1 - skip);
-    out.data = std::move(e);
-  } else {
-    out.data = std::move(m);
-  }
+  out.data = std::move(m);
   return out;
+}
+
+int null_energy_column(ParmKind kind, int table_dim) {
+  if (!has(kind, HASNULLE) || !has(kind, HASENERGY | HASZEROC)) return -1;
+  return table_dim / num_energy(kind) - 1;
+}
+
+Observations convert_observations(const Observations& src, ParmKind tgt, const Config& cfg,
+                                  const std::string& name) {
+  Observations t = convert_table(src, tgt, cfg, name);
+  // _N: the observation drops the static energy (or c0).
+  const int skip = null_energy_column(t.kind, t.dim());
+  if (skip < 0) return t;
+  const int n = t.frames(), d = t.dim();
+  FrameMatrix e(n, d - 1);
+  e.leftCols(skip) = t.data.leftCols(skip);
+  e.rightCols(d - 1 - skip) = t.data.rightCols(d - 1 - skip);
+  t.data = std::move(e);
+  return t;
 }
 
 }  // namespace ghtk
