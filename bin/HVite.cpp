@@ -1,0 +1,34 @@
+// HVite: Viterbi recognition with a word network, or forced alignment.
+#include <cstdio>
+
+#include "htkio/cmdline.h"
+#include "htkio/error.h"
+#include "lattice/hvite.h"
+#include "lattice/hvite_options.h"
+#include "lattice/stream.h"
+
+using namespace ghtk;
+
+int main(int argc, char** argv) {
+  return run_tool(argc, argv, hvite_tool_spec(), [](Args& a, Reporter& rep) {
+    HViteOptions opt = hvite_options_from(a);
+    HVite hv(opt, a.config(), rep);
+    if (a.has('R')) {
+      if (!hv.network()) raise(3230, "HVite: streaming (-R) needs a network (-w file)");
+      std::FILE* in = stdin;
+      const auto& pos = a.positional();
+      if (pos.size() > 2 && pos[2] != "-") {
+        in = std::fopen(pos[2].c_str(), "rb");
+        if (!in) raise(3210, "HVite: cannot open stream " + pos[2]);
+      }
+      FrameReader reader(in, stream_format_from_string(a.str('R')), hv.models().vec_size(),
+                         a.config().int_or("", "TARGETRATE", 100000),
+                         a.config().bool_or("", "NATURALREADORDER", false));
+      run_stream(*hv.network(), hv.models(), opt.dec, reader, stdout);
+      if (in != stdin) std::fclose(in);
+      return 0;
+    }
+    hv.run(hvite_data_files(a));
+    return 0;
+  });
+}

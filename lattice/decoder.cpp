@@ -1,0 +1,521 @@
+#include "lattice/decoder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace ghtk {
+
+namespace {
+constexpr float kLSmall = -0.5e10f;
+constexpr float kLZero = -1.0e10f;
+
+float log_pron_prob(const Pronunciation* p) {
+  return p ? static_cast<float>(std::log(p->prob)) : 0.0f;
+}
+}  // namespace
+
+Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderOptions& opt)
+    : net_(net), models_(models), opt_(opt) {
+  scale_ = static_cast<float>(opt.lm_scale);
+  wordpen_ = static_cast<float>(opt.word_pen);
+  pscale_ = static_cast<float>(opt.pr_scale);
+  const int n = net.num_nodes();
+  tok_base_.resize(n);
+  nslots_.resize(n);
+  int total = 0, maxn = 2;
+  for (int i = 0; i < n; ++i) {
+    const NetNode& nd = net.nodes[i];
+    nslots_[i] = nd.kind == NetNode::Hmm ? models.hmm(nd.hmm).n : 2;
+    maxn = std::max(maxn, nslots_[i]);
+    tok_base_[i] = total;
+    total += nslots_[i];
+  }
+  tok_.assign(total, null_tok());
+  head_ = n;
+  tail_ = n + 1;
+  next_.assign(n + 2, -1);
+  prev_.assign(n + 2, -1);
+  active_.assign(n, 0);
+  ooo_.assign(n, 0);
+  max_.assign(n, kLZero);
+  wdlk_.assign(n, kLZero);
+  buf_.assign(maxn, null_tok());
+  cache_ = models.make_cache();
+  qsa_.reserve(n);
+}
+
+float Decoder::outp(int state, const float* frame) {
+  return models_.state_log_prob(state, frame, frame_, cache_);
+}
+
+// ---- the instance list (HTK keeps it in token propagation order) ----
+
+void Decoder::attach(int node) {
+  Tok* t = toks(node);
+  for (int k = 0; k < nslots_[node]; ++k) t[k] = null_tok();
+  max_[node] = kLZero;
+  next_[node] = tail_;
+  prev_[node] = prev_[tail_];
+  next_[prev_[tail_]] = node;
+  prev_[tail_] = node;
+  active_[node] = 1;
+  wdlk_[node] = net_.nodes[node].wd0 ? like_to_word(node) : kLZero;
+  ++nact_;
+  ooo_[node] = 1;
+  reorder(node);
+}
+
+void Decoder::detach(int node) {
+  next_[prev_[node]] = next_[node];
+  prev_[next_[node]] = prev_[node];
+  active_[node] = 0;
+  --nact_;
+}
+
+void Decoder::move_to_recent(int node) {
+  // The instance that picks the next one to step may move: step from its
+  // predecessor instead.
+  if (node == nxt_) nxt_ = prev_[node];
+  next_[prev_[node]] = next_[node];
+  prev_[next_[node]] = prev_[node];
+  next_[node] = tail_;
+  prev_[node] = prev_[tail_];
+  next_[prev_[tail_]] = node;
+  prev_[tail_] = node;
+  ooo_[node] = 1;
+}
+
+// Nodes reached within the frame (word ends, tee models) must come after
+// the node that feeds them.
+void Decoder::reorder(int node) {
+  if (!active_[node] || !ooo_[node]) return;
+  ooo_[node] = 0;
+  const NetNode& nd = net_.nodes[node];
+  const NetLink* l = net_.links_of(nd);
+  for (int i = 0; i < nd.num_links; ++i) {
+    if (!net_.nodes[l[i].node].tr0) break;
+    if (active_[l[i].node]) move_to_recent(l[i].node);
+  }
+  for (int i = 0; i < nd.num_links; ++i) {
+    if (!net_.nodes[l[i].node].tr0) break;
+    if (active_[l[i].node]) reorder(l[i].node);
+  }
+}
+
+// Best LM score from an HMM exit to a word end within the frame.
+float Decoder::like_to_word(int node) const {
+  float best = kLZero;
+  const NetNode& nd = net_.nodes[node];
+  const NetLink* l = net_.links_of(nd);
+  for (int i = 0; i < nd.num_links; ++i) {
+    const NetNode& dest = net_.nodes[l[i].node];
+    if (!dest.tr0) break;
+    float like = l[i].like * scale_;
+    if (like <= best) continue;
+    if (dest.kind == NetNode::Word) {
+      best = like;
+    } else if (dest.wd0) {
+      const DecoderHmm& h = models_.hmm(dest.hmm);
+      like += h.t(0, h.n - 1);
+      like += like_to_word(l[i].node);
+      if (like > best) best = like;
+    }
+  }
+  return best;
+}
+
+int Decoder::new_align(int node, int state, double like, int frame, int prev) {
+  aligns_.push_back(AlignRec{prev, node, state, frame, like});
+  return static_cast<int>(aligns_.size()) - 1;
+}
+
+// ---- the two passes ----
+
+void Decoder::step_hmm1(int node) {
+  const DecoderHmm& h = models_.hmm(net_.nodes[node].hmm);
+  const int N = h.n;
+  Tok* s = toks(node);
+  Tok max = null_tok();
+  for (int j = 1; j < N - 1; ++j) {
+    int i = h.lo[j];
+    Tok res = s[i];
+    res.like += h.t(i, j);
+    for (++i; i <= h.hi[j]; ++i) {
+      double like = s[i].like + h.t(i, j);
+      if (like > res.like) {
+        res = s[i];
+        res.like = like;
+      }
+    }
+    if (res.like > gen_thresh_) {
+      float o = outp(h.state[j], obs_);
+      res.like += o;
+      if (res.like > max.like) max = res;
+      if (opt_.states &&
+          (res.align < 0 || aligns_[res.align].state != j + 1 || aligns_[res.align].node != node))
+        res.align = new_align(node, j + 1, res.like - o - res.lm * scale_, frame_ - 1, res.align);
+    } else {
+      res = null_tok();
+    }
+    buf_[j] = res;
+  }
+  s[0] = null_tok();  // entry tokens are valid for one frame only
+  for (int j = 1; j < N - 1; ++j) s[j] = buf_[j];
+  if (max.like > gen_max_.like) gen_max_ = max;
+  max_[node] = static_cast<float>(max.like);
+
+  Tok& ex = s[N - 1];
+  int i = h.lo[N - 1];
+  ex = s[i];
+  ex.like += h.t(i, N - 1);
+  for (++i; i <= h.hi[N - 1]; ++i) {
+    double like = s[i].like + h.t(i, N - 1);
+    if (like > ex.like) {
+      ex = s[i];
+      ex.like = like;
+    }
+  }
+  if (ex.like > kLSmall) {
+    double to_word = ex.like + wdlk_[node];
+    if (to_word > word_max_.like) word_max_.like = to_word;
+    if (!net_.nodes[node].tr0 && opt_.models)
+      ex.align = new_align(node, -1, ex.like - ex.lm * scale_, frame_, ex.align);
+  } else {
+    ex = null_tok();
+  }
+}
+
+// A tee model's entry token reaches its exit in the same frame.
+void Decoder::step_hmm2(int node) {
+  const DecoderHmm& h = models_.hmm(net_.nodes[node].hmm);
+  Tok* s = toks(node);
+  Tok& ex = s[h.n - 1];
+  double like = s[0].like + h.t(0, h.n - 1);
+  if (like > ex.like) {
+    ex = s[0];
+    ex.like = like;
+  }
+  if (opt_.models && ex.like > kLSmall)
+    ex.align = new_align(node, -1, ex.like - ex.lm * scale_, frame_, ex.align);
+}
+
+void Decoder::step_word1(int node) {
+  Tok* s = toks(node);
+  s[0] = s[1] = null_tok();
+  max_[node] = kLZero;
+}
+
+void Decoder::step_word2(int node) {
+  const NetNode& nd = net_.nodes[node];
+  Tok* s = toks(node);
+  s[1] = s[0];
+  if (!nd.pron && nd.tag.empty()) return;
+  Tok& ex = s[1];
+  if (nd.pron) {
+    ex.like += wordpen_;
+    ex.like += log_pron_prob(nd.pron) * pscale_;
+  }
+  int depth = s[0].path >= 0 ? paths_[s[0].path].depth + 1 : 0;
+  paths_.push_back(PathRec{s[0].path, node, frame_, ex.align, depth, ex.lm, ex.like});
+  ex.path = static_cast<int>(paths_.size()) - 1;
+  ex.lm = 0.0f;
+  ex.align = -1;
+}
+
+void Decoder::enter(int node, const Tok& src) {
+  if (!active_[node]) attach(node);
+  Tok& res = toks(node)[0];
+  if (src.like > res.like) res = src;
+  if (res.like > max_[node]) max_[node] = static_cast<float>(res.like);
+}
+
+void Decoder::step2(int node) {
+  const NetNode& nd = net_.nodes[node];
+  if (nd.kind == NetNode::Word)
+    step_word2(node);
+  else if (nd.tr0)
+    step_hmm2(node);
+  Tok tok = toks(node)[exit_slot(node)];
+  if (nd.kind == NetNode::Word && tok.like < word_thresh_) tok = null_tok();
+  if (!(tok.like > gen_thresh_)) return;
+  const NetLink* l = net_.links_of(nd);
+  for (int i = 0; i < nd.num_links; ++i) {
+    Tok x = tok;
+    x.like = tok.like + l[i].like * scale_;
+    x.lm = tok.lm + l[i].like;
+    if (x.like > gen_thresh_) enter(l[i].node, x);
+  }
+}
+
+void Decoder::prune_max_active() {
+  qsa_.clear();
+  for (int n = next_[head_]; n != tail_; n = next_[n]) qsa_.push_back(max_[n]);
+  const size_t m = static_cast<size_t>(opt_.max_active);
+  if (qsa_.size() < m + 1) return;
+  std::nth_element(qsa_.begin(), qsa_.begin() + m, qsa_.end(), std::greater<float>());
+  float thresh = qsa_[m];
+  if (!(thresh > kLSmall)) return;
+  for (int n = next_[head_]; n != tail_;) {
+    int nx = next_[n];
+    if (max_[n] < thresh) detach(n);
+    n = nx;
+  }
+}
+
+// Prunes instances below the beam and passes the exit tokens of the rest
+// along their links; instances attached or moved meanwhile are stepped in
+// the same pass.
+void Decoder::external_pass() {
+  for (int n = next_[head_]; n != tail_;) {
+    if (max_[n] < gen_thresh_) {
+      int nx = next_[n];
+      detach(n);
+      n = nx;
+    } else {
+      nxt_ = n;
+      step2(n);
+      n = next_[nxt_];
+    }
+  }
+}
+
+void Decoder::start() {
+  next_[head_] = tail_;
+  prev_[tail_] = head_;
+  std::fill(active_.begin(), active_.end(), 0);
+  cache_.reset();
+  paths_.clear();
+  aligns_.clear();
+  emitted_ = -1;
+  frame_ = 0;
+  nact_ = 0;
+  tact_ = 0;
+  attach(net_.initial);
+  Tok& t = toks(net_.initial)[0];
+  t.like = 0.0;
+  t.lm = 0.0f;
+  t.path = -1;
+  max_[net_.initial] = 0.0f;
+  gen_max_ = word_max_ = null_tok();
+  gen_thresh_ = word_thresh_ = kLSmall;
+  external_pass();
+}
+
+void Decoder::process(const float* frame) {
+  ++frame_;
+  obs_ = frame;
+  if (opt_.max_active > 0 && nact_ > opt_.max_active) prune_max_active();
+  gen_max_ = word_max_ = null_tok();
+  for (int n = next_[head_]; n != tail_; n = next_[n]) {
+    if (net_.nodes[n].kind == NetNode::Hmm)
+      step_hmm1(n);
+    else
+      step_word1(n);
+  }
+  word_thresh_ = static_cast<float>(word_max_.like - opt_.word_beam);
+  if (word_thresh_ < kLSmall) word_thresh_ = kLSmall;
+  gen_thresh_ = static_cast<float>(gen_max_.like - opt_.gen_beam);
+  if (gen_thresh_ < kLSmall) gen_thresh_ = kLSmall;
+  external_pass();
+  if (paths_.size() + aligns_.size() > gc_at_) collect_garbage();
+  tact_ += nact_;
+}
+
+// ---- record pools ----
+
+// Keeps only the path and alignment records some live token (or the
+// streaming output) still refers to, renumbering them in creation order.
+void Decoder::collect_garbage() {
+  std::vector<int>& pmark = remap_;
+  pmark.assign(paths_.size(), 0);
+  std::vector<int> amark(aligns_.size(), 0);
+  auto mark_align = [&](int a) {
+    while (a >= 0 && !amark[a]) amark[a] = 1, a = aligns_[a].prev;
+  };
+  auto mark_path = [&](int p) {
+    while (p >= 0 && !pmark[p]) {
+      pmark[p] = 1;
+      mark_align(paths_[p].align);
+      p = paths_[p].prev;
+    }
+  };
+  auto mark_tok = [&](const Tok& t) {
+    mark_path(t.path);
+    mark_align(t.align);
+  };
+  for (int n = next_[head_]; n != tail_; n = next_[n])
+    for (int k = 0; k < nslots_[n]; ++k) mark_tok(toks(n)[k]);
+  mark_tok(gen_max_);
+  mark_path(emitted_);
+  int np = 0, na = 0;
+  for (size_t a = 0; a < aligns_.size(); ++a) {
+    if (!amark[a]) continue;
+    AlignRec r = aligns_[a];
+    if (r.prev >= 0) r.prev = amark[r.prev] - 1;
+    aligns_[na] = r;
+    amark[a] = ++na;
+  }
+  aligns_.resize(na);
+  for (size_t p = 0; p < paths_.size(); ++p) {
+    if (!pmark[p]) continue;
+    PathRec r = paths_[p];
+    if (r.prev >= 0) r.prev = pmark[r.prev] - 1;
+    if (r.align >= 0) r.align = amark[r.align] - 1;
+    paths_[np] = r;
+    pmark[p] = ++np;
+  }
+  paths_.resize(np);
+  auto fix = [&](Tok& t) {
+    if (t.path >= 0) t.path = pmark[t.path] - 1;
+    if (t.align >= 0) t.align = amark[t.align] - 1;
+  };
+  for (int n = next_[head_]; n != tail_; n = next_[n])
+    for (int k = 0; k < nslots_[n]; ++k) fix(toks(n)[k]);
+  fix(gen_max_);
+  if (emitted_ >= 0) emitted_ = pmark[emitted_] - 1;
+  gc_at_ = std::max<size_t>(1 << 16, 2 * (paths_.size() + aligns_.size()));
+}
+
+// ---- traceback ----
+
+void Decoder::align_segments(const PathRec* path, int align, double like, WordArc& arc) const {
+  std::vector<AlignSeg> segs;
+  int frame = path->frame;
+  const AlignRec* pr = nullptr;
+  for (int a = align; a >= 0; a = aligns_[a].prev) {
+    const AlignRec& al = aligns_[a];
+    AlignSeg seg;
+    if (al.state < 0) {
+      if (!pr) {
+        pr = &al;
+        continue;
+      }
+      seg.state = -1;
+      seg.hmm = net_.nodes[pr->node].hmm;
+      seg.frames = pr->frame - al.frame;
+      seg.like = pr->like - al.like;
+      pr = &al;
+    } else {
+      seg.state = al.state;
+      seg.hmm = net_.nodes[al.node].hmm;
+      seg.frames = frame - al.frame;
+      seg.like = like - al.like;
+      frame = al.frame;
+    }
+    segs.push_back(seg);
+    like = al.like;
+  }
+  if (pr) {
+    AlignSeg seg;
+    seg.state = -1;
+    seg.hmm = net_.nodes[pr->node].hmm;
+    if (path->prev >= 0) {
+      seg.frames = pr->frame - paths_[path->prev].frame;
+      seg.like = pr->like - paths_[path->prev].like;
+    } else {
+      seg.frames = pr->frame;
+      seg.like = pr->like;
+    }
+    segs.push_back(seg);
+  }
+  arc.align.assign(segs.rbegin(), segs.rend());
+}
+
+void Decoder::trace_arcs(const Tok& end, DecodeResult& res) const {
+  std::vector<const PathRec*> chain;
+  for (int p = end.path; p >= 0; p = paths_[p].prev) chain.push_back(&paths_[p]);
+  std::reverse(chain.begin(), chain.end());
+  PathRec last{end.path, net_.final, frame_, end.align, 0, end.lm, end.like};
+  chain.push_back(&last);
+  res.arcs.clear();
+  for (size_t k = 0; k < chain.size(); ++k) {
+    const PathRec& p = *chain[k];
+    const bool is_final = k + 1 == chain.size();
+    const Pronunciation* pron = is_final ? nullptr : net_.nodes[p.node].pron;
+    WordArc arc;
+    arc.pron = pron;
+    arc.is_final = is_final;
+    arc.end_frame = p.frame;
+    double prlk = 0.0;
+    if (p.prev >= 0) {
+      arc.start_frame = paths_[p.prev].frame;
+      prlk = paths_[p.prev].like;
+    }
+    float wp = pron ? wordpen_ : 0.0f;
+    arc.aclike = p.like - prlk - p.lm * scale_ - wp;
+    if (pron) {
+      arc.aclike -= log_pron_prob(pron) * pscale_;
+      arc.prlike = log_pron_prob(pron);
+    }
+    arc.lmlike = p.lm;
+    arc.like = p.like;
+    if (p.align >= 0) align_segments(&p, p.align, p.like - p.lm * scale_ - wp, arc);
+    res.arcs.push_back(std::move(arc));
+  }
+}
+
+DecodeResult Decoder::finish(bool force) {
+  DecodeResult res;
+  res.frames = frame_;
+  res.total_active = tact_;
+  const int fin = net_.final;
+  if (active_[fin] && toks(fin)[1].path >= 0) {
+    res.survived = true;
+    trace_arcs(toks(fin)[1], res);
+  } else if (force && gen_max_.like > kLSmall) {
+    trace_arcs(gen_max_, res);
+  }
+  return res;
+}
+
+// ---- streaming ----
+
+std::vector<FinalWord> Decoder::take_final_words() {
+  std::vector<FinalWord> out;
+  scratch_.clear();
+  for (int n = next_[head_]; n != tail_; n = next_[n]) {
+    const Tok* t = toks(n);
+    for (int k = 0; k < nslots_[n]; ++k) {
+      if (!(t[k].like > kLSmall)) continue;
+      if (t[k].path < 0) return out;  // a token without any word yet
+      scratch_.push_back(t[k].path);
+    }
+  }
+  if (scratch_.empty()) return out;
+  std::sort(scratch_.begin(), scratch_.end());
+  scratch_.erase(std::unique(scratch_.begin(), scratch_.end()), scratch_.end());
+  int depth = paths_[scratch_[0]].depth;
+  for (int p : scratch_) depth = std::min(depth, paths_[p].depth);
+  for (int& p : scratch_)
+    while (paths_[p].depth > depth) p = paths_[p].prev;
+  for (;;) {
+    bool same = true;
+    for (int p : scratch_) same = same && p == scratch_[0];
+    if (same || scratch_[0] < 0) break;
+    for (int& p : scratch_) p = paths_[p].prev;
+  }
+  int lca = scratch_[0];
+  if (lca < 0 || lca == emitted_) return out;
+  std::vector<int> chain;
+  for (int p = lca; p != emitted_ && p >= 0; p = paths_[p].prev) chain.push_back(p);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const PathRec& p = paths_[*it];
+    const Pronunciation* pron = net_.nodes[p.node].pron;
+    if (!pron) continue;
+    FinalWord w;
+    w.pron = pron;
+    w.end_frame = p.frame;
+    double prlk = 0.0;
+    if (p.prev >= 0) {
+      w.start_frame = paths_[p.prev].frame;
+      prlk = paths_[p.prev].like;
+    }
+    w.score = p.like - prlk;
+    out.push_back(w);
+  }
+  emitted_ = lca;
+  return out;
+}
+
+}  // namespace ghtk

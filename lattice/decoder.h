@@ -1,0 +1,173 @@
+// Token-passing Viterbi decoding over an expanded network, following
+// HTK 3.4.1's HRec (one token per state): a list of active node instances
+// kept in propagation order, an internal pass that steps every HMM one
+// frame, then an external pass that prunes and passes exit tokens along
+// the network links (through word ends and tee models within the frame).
+//
+// Pruning as HTK: a global beam on every state (-t), a beam on word-end
+// tokens relative to the best HMM exit entering a word end (-v), and a cap
+// on active instances (-u). Word-end tokens get the insertion penalty (-p)
+// and the scaled log pronunciation probability; link LM scores are scaled
+// (-s).
+//
+// The decoder owns all its storage: token slots for every network node are
+// made once, so decoding a frame allocates nothing; word-history (path)
+// and alignment records live in pools that are compacted when they grow.
+// One Decoder decodes one utterance at a time; several Decoders may share
+// a Network and DecoderModels across threads.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lattice/decoder_models.h"
+#include "lattice/network.h"
+
+namespace ghtk {
+
+struct DecoderOptions {
+  double gen_beam = 1.0e10;   // -t (1e10 = off)
+  double word_beam = 1.0e10;  // -v
+  int max_active = 0;         // -u (0 = no limit)
+  double lm_scale = 1.0;      // -s
+  double word_pen = 0.0;      // -p
+  double pr_scale = 1.0;      // -r
+  bool states = false;        // -f: keep state alignment
+  bool models = false;        // -m: keep model alignment
+};
+
+// One state or model segment of a word (HTK LAlign).
+struct AlignSeg {
+  int state = 0;     // HTK state number (2..N-1), or -1 for a model segment
+  int hmm = -1;      // model index
+  int frames = 0;    // duration in frames
+  double like = 0;   // log likelihood of the segment
+};
+
+// One arc of the best path (HTK's lattice from the traceback): the word,
+// where it ends and its scores. The last arc of a result leads to the
+// network's final node and carries no word (pron == nullptr, is_final).
+struct WordArc {
+  const Pronunciation* pron = nullptr;
+  bool is_final = false;
+  int start_frame = 0, end_frame = 0;
+  double aclike = 0;   // acoustic log likelihood
+  double lmlike = 0;   // unscaled LM log probability of the arcs crossed
+  double prlike = 0;   // log pronunciation probability
+  double like = 0;     // total path score at the end of the word
+  std::vector<AlignSeg> align;  // in time order (with -f / -m)
+};
+
+struct DecodeResult {
+  bool survived = false;     // a token reached the final node
+  int frames = 0;
+  int64_t total_active = 0;  // sum over frames of active instances (HTK tact)
+  std::vector<WordArc> arcs;
+};
+
+// A word made final during streaming: every surviving token shares it.
+struct FinalWord {
+  const Pronunciation* pron = nullptr;
+  int start_frame = 0, end_frame = 0;
+  double score = 0;  // the word's total log score, as its label score
+};
+
+class Decoder {
+ public:
+  Decoder(const Network& net, const DecoderModels& models, const DecoderOptions& opt);
+
+  void start();
+  // Steps all tokens over one frame of models.vec_size() values.
+  void process(const float* frame);
+  // Traceback from the final node. With force (HTK's HREC FORCEOUT), an
+  // utterance in which no token reached the end gives the best partial
+  // hypothesis instead of nothing.
+  DecodeResult finish(bool force = false);
+
+  int frame() const { return frame_; }
+  int active() const { return nact_; }
+  // Words that every surviving token agrees on and that were not returned
+  // before (traceback convergence), oldest first.
+  std::vector<FinalWord> take_final_words();
+
+ private:
+  struct Tok {
+    double like;
+    float lm;
+    int path;   // index in paths_, -1 none
+    int align;  // index in aligns_, -1 none
+  };
+  struct PathRec {
+    int prev;
+    int node;
+    int frame;
+    int align;
+    int depth;
+    float lm;
+    double like;
+  };
+  struct AlignRec {
+    int prev;
+    int node;
+    int state;  // -1 model end
+    int frame;
+    double like;
+  };
+  static constexpr Tok null_tok() { return Tok{-1.0e10, 0.0f, -1, -1}; }
+
+  Tok* toks(int node) { return tok_.data() + tok_base_[node]; }
+  int exit_slot(int node) const { return nslots_[node] - 1; }
+  float outp(int state, const float* frame);
+
+  void attach(int node);
+  void detach(int node);
+  void move_to_recent(int node);
+  void reorder(int node);
+  float like_to_word(int node) const;
+  void step_hmm1(int node);
+  void step_hmm2(int node);
+  void step_word1(int node);
+  void step_word2(int node);
+  void step2(int node);
+  void external_pass();
+  void enter(int node, const Tok& src);
+  void prune_max_active();
+  int new_align(int node, int state, double like, int frame, int prev);
+  void collect_garbage();
+  void trace_arcs(const Tok& end, DecodeResult& res) const;
+  void align_segments(const PathRec* path, int align, double like, WordArc& arc) const;
+
+  const Network& net_;
+  const DecoderModels& models_;
+  DecoderOptions opt_;
+  float scale_, wordpen_, pscale_;
+
+  std::vector<int> tok_base_, nslots_;
+  std::vector<Tok> tok_;
+  // Instance list: node ids, with head_ and tail_ sentinels after them.
+  std::vector<int> next_, prev_;
+  std::vector<char> active_, ooo_;
+  std::vector<float> max_, wdlk_;
+  int head_, tail_, nxt_ = -1;
+  int nact_ = 0;
+  int64_t tact_ = 0;
+
+  std::vector<Tok> buf_;
+  LikelihoodCache cache_;
+  const float* obs_ = nullptr;
+  int frame_ = 0;
+
+  Tok gen_max_ = null_tok(), word_max_ = null_tok();
+  float gen_thresh_ = -0.5e10f, word_thresh_ = -0.5e10f;
+
+  std::vector<PathRec> paths_;
+  std::vector<AlignRec> aligns_;
+  size_t gc_at_ = 1 << 16;
+  std::vector<float> qsa_;
+  std::vector<int> remap_;
+
+  int emitted_ = -1;        // last path record returned by take_final_words
+  std::vector<int> scratch_;
+};
+
+}  // namespace ghtk

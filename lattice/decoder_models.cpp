@@ -1,0 +1,172 @@
+#include "lattice/decoder_models.h"
+
+#include <cmath>
+#include <map>
+
+namespace ghtk {
+
+namespace {
+
+DecoderHmm compile_hmm(const HmmDef& def) {
+  DecoderHmm h;
+  h.name = def.name;
+  h.n = def.num_states;
+  h.trans = def.trans->logp;
+  h.state.assign(h.n, 0);
+  for (int j = 1; j + 1 < h.n; ++j) h.state[j] = def.states[j]->index;
+  h.lo.assign(h.n, 0);
+  h.hi.assign(h.n, 0);
+  const int N = h.n;
+  // HTK's CreateSEIndex: the first and last state with a transition into
+  // j; the entry state is not a predecessor of the exit (tee handled apart).
+  for (int j = 1; j < N; ++j) {
+    int lo = (j == N - 1) ? 1 : 0, hi = N - 2;
+    while (lo < N - 1 && !(h.t(lo, j) > LSMALL)) ++lo;
+    while (hi > 0 && !(h.t(hi, j) > LSMALL)) --hi;
+    if (lo > hi) lo = (j == N - 1) ? 1 : 0, hi = N - 2;
+    h.lo[j] = lo;
+    h.hi[j] = hi;
+  }
+  h.tee = h.t(0, N - 1) > LSMALL;
+  return h;
+}
+
+// HTK's LAdd (HMath), in double.
+double ladd(double x, double y) {
+  if (x < y) std::swap(x, y);
+  double diff = y - x;
+  if (diff < -std::log(-LZERO)) return x < LSMALL ? LZERO : x;
+  return x + std::log(1.0 + std::exp(diff));
+}
+
+typedef float Lanes __attribute__((vector_size(DecoderModels::kLanes * sizeof(float))));
+
+}  // namespace
+
+DecoderModels::DecoderModels(const HmmSet& hs) : compiled_(hs) {
+  parm_kind_ = hs.opts.parm_kind;
+  std::map<const HmmDef*, int> index;
+  for (const HmmDef* def : hs.physical_hmms()) {
+    index[def] = static_cast<int>(hmms_.size());
+    hmms_.push_back(compile_hmm(*def));
+  }
+  for (const auto& name : hs.logical_names()) {
+    const HmmDef* def = hs.find_logical(name);
+    if (def && index.count(def)) logical_[name] = index[def];
+  }
+  exact_ = build_exact(hs);
+}
+
+// Gathers every Gaussian by its dense index into lane-interleaved arrays
+// and every state's mixture; false if the set is not single-stream
+// diagonal (then the compiled set is used).
+bool DecoderModels::build_exact(const HmmSet& hs) {
+  const int S = compiled_.num_states();
+  std::vector<const StateInfo*> states(S + 1, nullptr);
+  std::vector<const MixPdf*> gauss(compiled_.num_gaussians() + 1, nullptr);
+  for (const HmmDef* def : hs.physical_hmms())
+    for (int j = 1; j + 1 < def->num_states; ++j) {
+      const StateInfo* si = def->states[j].get();
+      if (si->index < 1 || si->index > S) return false;
+      if (si->streams.size() != 1 || si->weights) return false;
+      states[si->index] = si;
+      for (const MixtureElem& me : si->streams[0].mix) {
+        const MixPdf* mp = me.pdf.get();
+        if (!mp || mp->ckind != CovKind::Diag || mp->index < 1 ||
+            mp->index >= static_cast<int>(gauss.size()))
+          return false;
+        gauss[mp->index] = mp;
+      }
+    }
+  dim_ = compiled_.vec_size();
+  ngauss_ = static_cast<int>(gauss.size()) - 1;
+  const int ngroups = (ngauss_ + kLanes - 1) / kLanes;
+  mean_.assign(static_cast<size_t>(ngroups) * dim_ * kLanes, 0.0f);
+  ivar_.assign(mean_.size(), 0.0f);
+  gconst_.assign(static_cast<size_t>(ngroups) * kLanes, 0.0f);
+  for (int m = 1; m <= ngauss_; ++m) {
+    const MixPdf* mp = gauss[m];
+    if (!mp) continue;
+    if (mp->size() != dim_) return false;
+    const int g = (m - 1) / kLanes, lane = (m - 1) % kLanes;
+    for (int d = 0; d < dim_; ++d) {
+      float v = mp->var->v[d];
+      // HTK's ConvDiagC: clamp, then store the reciprocal in float.
+      if (v > 1e30f) v = 1e30f;
+      if (v < 1e-30f) v = 1e-30f;
+      mean_[(static_cast<size_t>(g) * dim_ + d) * kLanes + lane] = mp->mean->v[d];
+      ivar_[(static_cast<size_t>(g) * dim_ + d) * kLanes + lane] = 1 / v;
+    }
+    gconst_[static_cast<size_t>(g) * kLanes + lane] = mp->gconst;
+  }
+  first_comp_.assign(S + 2, 0);
+  for (int j = 1; j <= S; ++j) {
+    first_comp_[j] = static_cast<int>(comps_.size());
+    if (!states[j]) continue;
+    const auto& mix = states[j]->streams[0].mix;
+    for (const MixtureElem& me : mix) {
+      float lw = mix.size() == 1 ? 0.0f
+                 : me.weight < MINMIX ? static_cast<float>(LZERO)
+                                      : static_cast<float>(std::log(me.weight));
+      comps_.push_back({me.pdf->index, lw});
+    }
+  }
+  first_comp_[S + 1] = static_cast<int>(comps_.size());
+  return true;
+}
+
+LikelihoodCache DecoderModels::make_cache() const {
+  LikelihoodCache c;
+  c.state.assign(num_states() + 1, 0.0f);
+  c.state_stamp.assign(num_states() + 1, -1);
+  const int ngroups = (ngauss_ + kLanes - 1) / kLanes;
+  c.group.assign(static_cast<size_t>(ngroups) * kLanes, 0.0f);
+  c.group_stamp.assign(ngroups, -1);
+  return c;
+}
+
+// kLanes Gaussians at once; lane l sums its dimensions in order, in single
+// precision, exactly as HTK's IDOutP does for one Gaussian.
+void DecoderModels::eval_group(int g, const float* x, float* out) const {
+  const float* mu = mean_.data() + static_cast<size_t>(g) * dim_ * kLanes;
+  const float* iv = ivar_.data() + static_cast<size_t>(g) * dim_ * kLanes;
+  Lanes sum, m, v, xd;
+  __builtin_memcpy(&sum, gconst_.data() + static_cast<size_t>(g) * kLanes, sizeof(Lanes));
+  for (int d = 0; d < dim_; ++d) {
+    __builtin_memcpy(&m, mu + d * kLanes, sizeof(Lanes));
+    __builtin_memcpy(&v, iv + d * kLanes, sizeof(Lanes));
+    for (int l = 0; l < kLanes; ++l) xd[l] = x[d];
+    Lanes xmm = xd - m;
+    sum += xmm * xmm * v;
+  }
+  for (int l = 0; l < kLanes; ++l) out[l] = -0.5f * sum[l];
+}
+
+float DecoderModels::exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const {
+  auto gauss = [&](int m) {
+    const int g = (m - 1) / kLanes;
+    if (c.group_stamp[g] != stamp) {
+      eval_group(g, x, c.group.data() + static_cast<size_t>(g) * kLanes);
+      c.group_stamp[g] = stamp;
+    }
+    return c.group[static_cast<size_t>(g) * kLanes + (m - 1) % kLanes];
+  };
+  const int b = first_comp_[j], e = first_comp_[j + 1];
+  if (e - b == 1) return gauss(comps_[b].gauss);
+  float bx = static_cast<float>(LZERO);
+  for (int k = b; k < e; ++k) {
+    const float wt = comps_[k].log_weight;
+    if (static_cast<double>(wt) > LMINMIX) {
+      float px = gauss(comps_[k].gauss);
+      bx = static_cast<float>(ladd(bx, wt + px));
+    }
+  }
+  return bx;
+}
+
+int DecoderModels::find(const std::string& logical) const {
+  auto it = logical_.find(logical);
+  return it == logical_.end() ? -1 : it->second;
+}
+
+}  // namespace ghtk

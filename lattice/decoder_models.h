@@ -1,0 +1,94 @@
+// The models as the decoder uses them: per physical HMM its transition
+// logs, the predecessor range of each state (HTK's seIndex) and the dense
+// indexes of its emitting states, plus the Gaussians that give each
+// state's log-likelihood.
+//
+// For single-stream diagonal-covariance sets the Gaussians are evaluated
+// exactly as HTK 3.4.1 does (single precision, inverse variances, the
+// dimensions summed in order), so scores and pruning decisions agree with
+// HTK bit for bit. Speed comes from evaluating kLanes Gaussians at once,
+// one per SIMD lane, each lane still summing its dimensions in HTK's
+// order. Other sets fall back to hmmdefs' CompiledHmmSet.
+#pragma once
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "hmmdefs/hmmset.h"
+#include "hmmdefs/likelihood.h"
+
+namespace ghtk {
+
+struct DecoderHmm {
+  std::string name;          // physical name (HTK prints it in alignments)
+  int n = 0;                 // states, entry and exit included
+  std::vector<float> trans;  // n*n logs, 0-based HTK state i+1 -> j+1 at i*n+j
+  std::vector<int> state;    // dense state index of emitting state j (1..n-2), else 0
+  std::vector<int> lo, hi;   // for state j (1..n-1): predecessors lo[j]..hi[j]
+  bool tee = false;          // entry->exit transition present
+  float t(int i, int j) const { return trans[i * n + j]; }
+};
+
+// Per-decoder scratch for the once-per-frame likelihood cache.
+struct LikelihoodCache {
+  std::vector<float> state, group;   // values
+  std::vector<int> state_stamp, group_stamp;
+  void reset() {
+    std::fill(state_stamp.begin(), state_stamp.end(), -1);
+    std::fill(group_stamp.begin(), group_stamp.end(), -1);
+  }
+};
+
+class DecoderModels {
+ public:
+  static constexpr int kLanes = 8;
+
+  // hs must be loaded (indexes set).
+  explicit DecoderModels(const HmmSet& hs);
+
+  int vec_size() const { return compiled_.vec_size(); }
+  ParmKind parm_kind() const { return parm_kind_; }
+  int num_states() const { return compiled_.num_states(); }
+  const DecoderHmm& hmm(int i) const { return hmms_[i]; }
+  int num_hmms() const { return static_cast<int>(hmms_.size()); }
+  // Logical name -> index of its physical model, -1 if unknown.
+  int find(const std::string& logical) const;
+  bool exact() const { return exact_; }
+
+  LikelihoodCache make_cache() const;
+  // log b_j(x) of dense state j for frame number `stamp`, computed once
+  // per frame per state (and per Gaussian group).
+  float state_log_prob(int j, const float* x, int stamp, LikelihoodCache& c) const {
+    if (c.state_stamp[j] != stamp) {
+      c.state[j] = exact_ ? exact_state(j, x, stamp, c)
+                          : static_cast<float>(compiled_.state_log_prob(j, x));
+      c.state_stamp[j] = stamp;
+    }
+    return c.state[j];
+  }
+
+ private:
+  struct Comp {
+    int gauss;
+    float log_weight;
+  };
+  float exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const;
+  void eval_group(int g, const float* x, float* out) const;
+  bool build_exact(const HmmSet& hs);
+
+  CompiledHmmSet compiled_;
+  std::vector<DecoderHmm> hmms_;
+  std::unordered_map<std::string, int> logical_;
+  ParmKind parm_kind_ = 0;
+
+  bool exact_ = false;
+  int dim_ = 0;
+  int ngauss_ = 0;
+  std::vector<float> mean_, ivar_, gconst_;  // [group][dim][lane], [group][lane]
+  std::vector<int> first_comp_;             // per state (size num_states+2)
+  std::vector<Comp> comps_;
+};
+
+}  // namespace ghtk

@@ -1,0 +1,224 @@
+#include "lattice/network.h"
+
+#include <cmath>
+
+#include "htkio/error.h"
+#include "htkio/strings.h"
+
+namespace ghtk {
+
+namespace {
+
+// One pronunciation instance of a lattice node (HTK's PronHolder).
+struct PronInst {
+  const Pronunciation* pron = nullptr;  // nullptr: !NULL node
+  int start = -1;                       // first node of the chain (or the word node)
+  int word = -1;                        // word-end node
+};
+
+class Builder {
+ public:
+  Builder(const Lattice& lat, const Dictionary& dict, const ModelLookup& models)
+      : lat_(lat), dict_(dict), models_(models) {}
+
+  Network build() {
+    check_words();
+    const int nn = static_cast<int>(lat_.nodes.size());
+    insts_.resize(nn);
+    for (int i = 0; i < nn; ++i) make_instances(i);
+    pending_.resize(net_.nodes.size());
+    connect_arcs();
+    connect_initial_final();
+    flatten();
+    mark_wd0();
+    return std::move(net_);
+  }
+
+ private:
+  // HTK rejects a lattice word missing from the dictionary while reading it.
+  void check_words() {
+    for (const auto& n : lat_.nodes) {
+      if (n.sublat) raise(8220, "InitPronHolders: Expand lattice before making network");
+      if (n.word == "!NULL") continue;
+      if (!dict_.find(n.word)) raise(8251, "ReadLattice: Word " + n.word + " not in dict");
+    }
+  }
+
+  int new_node(NetNode n) {
+    net_.nodes.push_back(std::move(n));
+    return static_cast<int>(net_.nodes.size()) - 1;
+  }
+
+  // The distinct pronunciations of a word as HTK keeps them: duplicates
+  // (same units and probability as an earlier one) dropped, then in
+  // reverse order because HTK prepends each instance to its list.
+  std::vector<const Pronunciation*> prons_of(const std::vector<Pronunciation>& all) {
+    std::vector<const Pronunciation*> kept;
+    for (const auto& p : all) {
+      bool dup = false;
+      for (const auto* k : kept)
+        if (k->units == p.units && k->prob == p.prob) dup = true;
+      if (!dup) kept.push_back(&p);
+    }
+    return {kept.rbegin(), kept.rend()};
+  }
+
+  void make_instances(int li) {
+    const SlfNode& ln = lat_.nodes[li];
+    const std::vector<Pronunciation>* prons = dict_.find(ln.word);
+    bool null_word = ln.word == "!NULL";
+    if (null_word && prons) {
+      // A !NULL entry with units is a real word; an empty one stays null.
+      bool has_units = false;
+      for (const auto& p : *prons) has_units = has_units || !p.units.empty();
+      if (!has_units) prons = nullptr;
+    }
+    if (!prons) {
+      NetNode w;
+      w.kind = NetNode::Word;
+      w.tr0 = true;
+      w.tag = ln.tag.value_or("");
+      w.lattice_node = li;
+      int id = new_node(w);
+      insts_[li].push_back({nullptr, id, id});
+      return;
+    }
+    for (const Pronunciation* p : prons_of(*prons)) {
+      NetNode w;
+      w.kind = NetNode::Word;
+      w.tr0 = true;
+      w.pron = p;
+      w.tag = ln.tag.value_or("");
+      w.lattice_node = li;
+      // Model nodes first (in unit order), then the word end.
+      std::vector<int> chain;
+      for (const auto& unit : p->units) {
+        NetNode h;
+        h.kind = NetNode::Hmm;
+        bool tee = false;
+        if (!models_(unit, &h.hmm, &tee))
+          raise(8231, "GetHCIModel: Cannot find hmm [\?\?\?-]" + unit + "[+\?\?\?]");
+        h.tr0 = tee;
+        h.lattice_node = li;
+        chain.push_back(new_node(h));
+      }
+      int word = new_node(w);
+      for (size_t k = 0; k + 1 < chain.size(); ++k) link_later(chain[k], chain[k + 1], 0.0f);
+      if (!chain.empty()) link_later(chain.back(), word, 0.0f);
+      insts_[li].push_back({p, chain.empty() ? word : chain.front(), word});
+    }
+  }
+
+  void link_later(int from, int to, float like) {
+    if (static_cast<size_t>(from) >= pending_.size()) pending_.resize(net_.nodes.size());
+    pending_[from].push_back({to, like});
+  }
+
+  void connect_arcs() {
+    for (const auto& arc : lat_.links)
+      for (const auto& l : insts_[arc.start])
+        for (const auto& r : insts_[arc.end])
+          link_later(l.word, r.start, static_cast<float>(arc.lm));
+  }
+
+  void connect_initial_final() {
+    const int nn = static_cast<int>(lat_.nodes.size());
+    std::vector<bool> has_pred(nn, false), has_succ(nn, false);
+    for (const auto& l : lat_.links) has_pred[l.end] = has_succ[l.start] = true;
+    NetNode init;
+    init.kind = NetNode::Word;
+    init.tr0 = true;
+    net_.initial = new_node(init);
+    NetNode fin = init;
+    net_.final = new_node(fin);
+    pending_.resize(net_.nodes.size());
+    int ninitial = 0;
+    for (int i = 0; i < nn; ++i) {
+      if (has_pred[i]) continue;
+      for (const auto& p : insts_[i]) link_later(net_.initial, p.start, 0.0f), ++ninitial;
+    }
+    if (ninitial == 0) raise(8232, "AddInitialFinal: No initial links found");
+    for (int i = 0; i < nn; ++i) {
+      if (has_succ[i]) continue;
+      for (const auto& p : insts_[i]) {
+        if (!pending_[p.word].empty()) raise(8232, "AddInitialFinal: End node already connected");
+        link_later(p.word, net_.final, 0.0f);
+      }
+    }
+  }
+
+  // Copies the links into one array. Within a node, links to nodes a token
+  // crosses in the same frame are moved to the front with HTK's pairwise
+  // swaps (the resulting order is not a stable partition).
+  void flatten() {
+    pending_.resize(net_.nodes.size());
+    for (size_t n = 0; n < net_.nodes.size(); ++n) {
+      auto& ls = pending_[n];
+      for (size_t i = 0; i < ls.size(); ++i) {
+        if (net_.nodes[ls[i].node].tr0) continue;
+        size_t j = i + 1;
+        while (j < ls.size() && !net_.nodes[ls[j].node].tr0) ++j;
+        if (j >= ls.size()) break;
+        std::swap(ls[i], ls[j]);
+      }
+      net_.nodes[n].first_link = static_cast<int>(net_.links.size());
+      net_.nodes[n].num_links = static_cast<int>(ls.size());
+      net_.links.insert(net_.links.end(), ls.begin(), ls.end());
+    }
+  }
+
+  bool reaches_word(int node, int depth) const {
+    const NetNode& n = net_.nodes[node];
+    if (n.kind == NetNode::Word) return true;
+    if (!n.tr0 || depth > 1000) return false;
+    for (int i = 0; i < n.num_links; ++i)
+      if (reaches_word(net_.links[n.first_link + i].node, depth + 1)) return true;
+    return false;
+  }
+
+  void mark_wd0() {
+    for (auto& n : net_.nodes) {
+      if (n.kind != NetNode::Hmm) continue;
+      for (int i = 0; i < n.num_links && !n.wd0; ++i)
+        if (reaches_word(net_.links[n.first_link + i].node, 0)) n.wd0 = true;
+    }
+  }
+
+  const Lattice& lat_;
+  const Dictionary& dict_;
+  const ModelLookup& models_;
+  Network net_;
+  std::vector<std::vector<PronInst>> insts_;
+  std::vector<std::vector<NetLink>> pending_;
+};
+
+}  // namespace
+
+Network expand_network(const Lattice& lat, const Dictionary& dict, const ModelLookup& models) {
+  return Builder(lat, dict, models).build();
+}
+
+Lattice lattice_from_words(const std::vector<std::string>& words, const std::string& boundary,
+                           const Dictionary& dict) {
+  std::vector<std::string> seq;
+  if (!boundary.empty()) seq.push_back(boundary);
+  seq.insert(seq.end(), words.begin(), words.end());
+  if (!boundary.empty()) seq.push_back(boundary);
+  Lattice lat;
+  for (size_t i = 0; i < seq.size(); ++i) {
+    if (!dict.find(seq[i]))
+      raise(8220, "LatticeFromLabels: Word " + seq[i] + " not defined in dictionary");
+    SlfNode n;
+    n.word = seq[i];
+    lat.nodes.push_back(n);
+    if (i > 0) {
+      SlfLink l;
+      l.start = static_cast<int>(i) - 1;
+      l.end = static_cast<int>(i);
+      lat.links.push_back(l);
+    }
+  }
+  return lat;
+}
+
+}  // namespace ghtk
