@@ -9,10 +9,33 @@
 #include "htkio/strings.h"
 
 namespace ghtk {
+namespace {
+
+// A waveform as HWave writes an HTK file: int16 samples, never compressed
+// or checksummed.
+std::string encode_wave(const Observations& obs, bool big) {
+  if (obs.dim() != 1) raise(6352, strf("SaveBuffer: waveform with %d channels", obs.dim()));
+  const long n = obs.frames();
+  std::string out(12 + size_t(n) * 2, '\0');
+  auto* p = reinterpret_cast<unsigned char*>(&out[0]);
+  bytes::put32(p, uint32_t(n), big);
+  bytes::put32(p + 4, uint32_t(obs.sample_period), big);
+  bytes::put16(p + 8, 2, big);
+  bytes::put16(p + 10, WAVEFORM, big);
+  for (long i = 0; i < n; ++i) {
+    long v = std::lround(obs.data(i, 0));
+    if (v < -32768 || v > 32767) raise(6393, strf("SaveBuffer: sample %ld out of range", v));
+    bytes::put16(p + 12 + 2 * i, uint16_t(int16_t(v)), big);
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string encode_parm_file(const Observations& obs, bool compressed, bool with_crc,
                              bool natural_order) {
   const bool big = !natural_order || bytes::host_is_big_endian();
+  if (base_kind(obs.kind) == WAVEFORM) return encode_wave(obs, big);
   const int dim = obs.dim();
   const long frames = obs.frames();
   ParmKind kind = obs.kind & ~(HASNULLE | HASVQ);
