@@ -119,12 +119,17 @@ class LabelStore {
   // Looks up an already-made label file name (HTK's LOpen). Throws HtkError
   // 6510 if neither an MLF entry nor a file is found.
   Transcription load(const std::string& label_name) const;
+  // The same, reading label files in the given format (HResults' -g/-G).
+  Transcription load(const std::string& label_name, LabelFormat format) const;
   bool has(const std::string& data_file) const;
   bool has_label(const std::string& label_name) const;
 
-  // The names of the immediate entries of one loaded MLF, in file order,
-  // as written in it (HResults iterates over a hypothesis MLF this way).
+  // The patterns of the immediate entries of one loaded MLF (0 = first
+  // loaded), in file order, as HTK keeps them: "*/name" patterns without
+  // their "*/" (HResults iterates over a recognition MLF this way).
   std::vector<std::string> entry_patterns(size_t mlf_index) const;
+  // The same entries' names exactly as written in the MLF.
+  std::vector<std::string> entry_names(size_t mlf_index) const;
 
  private:
   struct Impl;

@@ -242,6 +242,12 @@ Transcription LabelStore::load_for(const std::string& data_file) const {
 }
 
 Transcription LabelStore::load(const std::string& label_name) const {
+  return load(label_name, options_.source_format);
+}
+
+Transcription LabelStore::load(const std::string& label_name, LabelFormat format) const {
+  LabelOptions opts = options_;
+  opts.source_format = format;
   size_t entry;
   std::string file;
   if (!impl_->find(label_name, entry, file))
@@ -250,10 +256,10 @@ Transcription LabelStore::load(const std::string& label_name) const {
   if (entry != SIZE_MAX) {
     const Entry& e = impl_->entries[entry];
     const std::string& text = impl_->texts[e.mlf];
-    return parse_label_text(text.substr(e.begin, e.end - e.begin), impl_->paths[e.mlf], options_,
+    return parse_label_text(text.substr(e.begin, e.end - e.begin), impl_->paths[e.mlf], opts,
                             e.first_line, dot_ends);
   }
-  return parse_label_text(read_file(file, 6510, "LOpen"), file, options_, 1, dot_ends);
+  return parse_label_text(read_file(file, 6510, "LOpen"), file, opts, 1, dot_ends);
 }
 
 bool LabelStore::has(const std::string& data_file) const {
@@ -267,6 +273,13 @@ bool LabelStore::has_label(const std::string& label_name) const {
 }
 
 std::vector<std::string> LabelStore::entry_patterns(size_t mlf_index) const {
+  std::vector<std::string> out;
+  for (const Entry& e : impl_->entries)
+    if (e.type == EntryType::Immediate && e.mlf == mlf_index) out.push_back(e.pattern);
+  return out;
+}
+
+std::vector<std::string> LabelStore::entry_names(size_t mlf_index) const {
   std::vector<std::string> out;
   for (const Entry& e : impl_->entries)
     if (e.type == EntryType::Immediate && e.mlf == mlf_index) out.push_back(e.written);

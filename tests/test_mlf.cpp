@@ -26,7 +26,7 @@ std::string rewrite_mlf(const std::string& path, const std::string& out) {
   LabelStore store;
   store.add_mlf(path);
   MlfWriter w(out);
-  for (const std::string& name : store.entry_patterns(0)) w.add(name, store.load(name));
+  for (const std::string& name : store.entry_names(0)) w.add(name, store.load(name));
   w.commit();
   return slurp(out);
 }
@@ -47,6 +47,8 @@ TEST(Mlf, GoldenReferenceFindsEntriesByBaseName) {
   EXPECT_TRUE(store.has("elsewhere/u2_test_003.usr"));
   EXPECT_FALSE(store.has("corpus/data/u3_test_001.usr"));
   EXPECT_EQ(store.entry_patterns(0).size(), 18u);
+  EXPECT_EQ(store.entry_patterns(0)[0], "u1_train_001.lab");
+  EXPECT_EQ(store.entry_names(0)[0], "*/u1_train_001.lab");
 }
 
 TEST(Mlf, GoldenMlfsRewriteByteForByte) {
