@@ -51,6 +51,22 @@ MacroEntry& HmmSet::add_macro(char type, const std::string& name, int fidx) {
   return ref;
 }
 
+MacroEntry& HmmSet::define_macro(char type, const std::string& name, int fidx, const MacroEntry& body) {
+  MacroEntry& m = add_macro(type, name, fidx);
+  m.hmm = body.hmm;
+  m.state = body.state;
+  m.mix = body.mix;
+  m.vec = body.vec;
+  m.tri = body.tri;
+  m.trans = body.trans;
+  if (m.state) m.state->macro = name;
+  if (m.mix) m.mix->macro = name;
+  if (m.vec) m.vec->macro = name;
+  if (m.tri) m.tri->macro = name;
+  if (m.trans) m.trans->macro = name;
+  return m;
+}
+
 MacroEntry* HmmSet::find_macro(char type, const std::string& name) {
   auto it = index_.find(key_of(type, name));
   return it == index_.end() ? nullptr : it->second;
@@ -59,6 +75,15 @@ MacroEntry* HmmSet::find_macro(char type, const std::string& name) {
 const MacroEntry* HmmSet::find_macro(char type, const std::string& name) const {
   auto it = index_.find(key_of(type, name));
   return it == index_.end() ? nullptr : it->second;
+}
+
+void HmmSet::rename_macro(MacroEntry& m, const std::string& new_name) {
+  if (new_name == m.name) return;
+  if (index_.count(key_of(m.type, new_name)))
+    raise(7036, "NewMacro: macro or model name " + new_name + " already exists");
+  index_.erase(key_of(m.type, m.name));
+  m.name = new_name;
+  index_[key_of(m.type, new_name)] = &m;
 }
 
 void HmmSet::delete_macro(MacroEntry& m) {

@@ -20,6 +20,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "htkio/parmkind.h"  // ParmKind: HTK parameter kind codes
+
 namespace ghtk {
 
 // HTK's log-domain conventions (HMath.h).
@@ -31,9 +33,6 @@ constexpr double MINMIX = 1.0e-5;    // mixture weights at or below this are unu
 constexpr double LMINMIX = -11.5129254649702;  // log(MINMIX)
 constexpr double TPI = 6.28318530717959;       // 2*pi as HTK writes it
 
-// HTK parameter kind: base kind (low 6 bits) | qualifier bits. Same codes
-// as the parameter-file header.
-using ParmKind = uint16_t;
 
 enum class CovKind : uint8_t { Diag, InvDiag, Full, XForm, LLT, Null };  // HTK's order
 enum class DurKind : uint8_t { Null, Poisson, Gamma, Rel, Gen };
@@ -177,8 +176,16 @@ class HmmSet {
   // ---- macro table ----
   // Adds an entry; HtkError 7036 if (type, name) already exists.
   MacroEntry& add_macro(char type, const std::string& name, int fidx);
+  // Adds a macro for the structure held by `body` (one pointer set, as in
+  // MacroEntry) and gives the structure the macro's name, so that writers
+  // refer to it by name.
+  MacroEntry& define_macro(char type, const std::string& name, int fidx, const MacroEntry& body);
   MacroEntry* find_macro(char type, const std::string& name);
   const MacroEntry* find_macro(char type, const std::string& name) const;
+  // Gives the entry a new name, keeping its place in the table (HTK
+  // assigns the new id in place, as HInit -o does). HtkError 7036 if the
+  // new (type, name) exists.
+  void rename_macro(MacroEntry& m, const std::string& new_name);
   // Marks the entry deleted (type '*'), as HTK's DeleteMacro.
   void delete_macro(MacroEntry& m);
   // All live entries in HTK's table order: bucket 0 up, newest first in a

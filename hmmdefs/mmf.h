@@ -45,6 +45,12 @@ void make_one_hmm(HmmSet& hs, const std::string& name);
 void load_hmm_set(HmmSet& hs, const std::string& hmm_dir, const std::string& hmm_ext,
                   const MmfConfig& cfg, Reporter* rep = nullptr);
 
+// HTK CheckHSet: every state present, stream mixture weights summing to 1,
+// Gaussian sizes matching the stream widths, variances positive; fixes
+// missing gConsts. HtkError 7030/7031 naming the model, state, stream and
+// mixture.
+void check_hmm_set(HmmSet& hs);
+
 // Conveniences for tools.
 // -H files + HMM list (as HERest/HVite/HHEd).
 HmmSet load_hmm_set(const std::vector<std::string>& mmf_files, const std::string& hmm_list,
