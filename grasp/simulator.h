@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grasp/hand.h"
+#include "grasp/segment.h"
 
 namespace ghtk::grasp {
 
@@ -20,12 +21,6 @@ struct SimOptions {
   int users = 4;
   int demos_per_user = 28;  // per set: the paper has 112 training and 112 test in all
   double variability = 1.0; // scales every user, demonstration and sensor variation
-};
-
-// A labelled stretch of frames [start, end).
-struct Segment {
-  int start = 0, end = 0;
-  std::string label;
 };
 
 using Frame = std::array<float, kChannels>;
