@@ -161,7 +161,7 @@ ParmSource import_csv(const ExtName& x, const Config& cfg) {
   if (x.has_segment()) {
     long last = x.end < 0 ? rows - 1 : x.end;
     if (x.start > last || last >= rows)
-      raise(6313, strf("ImportCSV: EXF segment [%ld,%ld] bigger than file %s (%ld samples)",
+      raise(6313, strf("ImportCSV: EXF segment [%ld,%ld] is not within file %s (%ld samples)",
                        x.start, x.end, x.physical.c_str(), rows));
     first = x.start;
     n = last - first + 1;

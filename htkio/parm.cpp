@@ -153,7 +153,7 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   if (x.has_segment()) {
     long last = x.end < 0 ? n - 1 : x.end;
     if (x.start > last || last >= n)
-      raise(6313, strf("OpenParmChannel: EXF segment [%ld,%ld] bigger than file %s (%ld "
+      raise(6313, strf("OpenParmChannel: EXF segment [%ld,%ld] is not within file %s (%ld "
                        "samples)",
                        x.start, x.end, x.physical.c_str(), n));
     first = x.start;

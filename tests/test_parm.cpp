@@ -1,6 +1,8 @@
 // Parameter files against HTK 3.4.1's own outputs (formats/hcopy).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "htkio/error.h"
 #include "htkio/parm.h"
 #include "tests/support/testing.h"
@@ -108,4 +110,132 @@ TEST(ParmWrite, ByteIdenticalToHcopy) {
     EXPECT_EQ(ours.substr(0, 12), htk.substr(0, 12));
     EXPECT_EQ(ours, htk);  // float arithmetic as HTK: bit-identical
   }
+}
+
+namespace {
+
+Observations make_obs(ParmKind kind, int frames, int dim, unsigned seed) {
+  Observations o;
+  o.kind = kind;
+  o.sample_period = 250000;
+  o.data.resize(frames, dim);
+  for (int r = 0; r < frames; ++r)
+    for (int j = 0; j < dim; ++j)
+      o.data(r, j) = float(((r * 31 + j * 17 + int(seed)) % 97) - 40) / 7.0f;
+  return o;
+}
+
+Observations write_read(const Observations& o, const std::string& cfg_text) {
+  ghtk::test::TempDir d;
+  Config c = config_of(cfg_text);
+  write_observations(d / "x.htk", o, c);
+  return read_observations(d / "x.htk", c);
+}
+
+}  // namespace
+
+TEST(ParmRoundTrip, EveryBaseKindAndStorage) {
+  for (ParmKind base : {LPC, LPREFC, LPCEPSTRA, MFCC, FBANK, MELSPEC, USER, PLP, ANON}) {
+    for (ParmKind q : {ParmKind(0), ParmKind(HASENERGY), ParmKind(HASENERGY | HASDELTA),
+                       ParmKind(HASZEROC | HASDELTA | HASACCS), ParmKind(HASDELTA | HASACCS | HASTHIRD)}) {
+      Observations o = make_obs(base | q, 9, 12, base + q);
+      if (base == LPREFC) o.data /= 10.0f;  // reflection coefficients lie in (-1, 1)
+      for (const char* cfg : {"SAVEWITHCRC = F\n", "SAVEWITHCRC = T\n", "NATURALWRITEORDER = T\nNATURALREADORDER = T\n"}) {
+        Observations back = write_read(o, cfg);
+        EXPECT_EQ(back.kind, o.kind) << kind_to_string(o.kind) << " " << cfg;
+        EXPECT_EQ(back.sample_period, o.sample_period);
+        EXPECT_TRUE(back.data == o.data) << kind_to_string(o.kind) << " " << cfg;
+      }
+      Observations c = write_read(o, "SAVECOMPRESSED = T\n");
+      EXPECT_EQ(c.kind, o.kind) << kind_to_string(o.kind);
+      ASSERT_EQ(c.dim(), o.dim());
+      // LPREFC is stored as IREFC (fixed scale 32767), the rest per component.
+      float tol = base == LPREFC ? 1.0f / 32767.0f : 0.0f;
+      for (int j = 0; j < o.dim(); ++j) {
+        float range = o.data.col(j).maxCoeff() - o.data.col(j).minCoeff();
+        EXPECT_LE((c.data.col(j) - o.data.col(j)).cwiseAbs().maxCoeff(),
+                  std::max(tol, range / 65534.0f) * 1.01f + 1e-6f);
+      }
+    }
+  }
+}
+
+TEST(ParmRoundTrip, DiscreteAndWaveform) {
+  Observations d = make_obs(DISCRETE, 5, 2, 1);
+  d.data = d.data.array().round();
+  EXPECT_TRUE(write_read(d, "").data == d.data);
+  Observations w = make_obs(WAVEFORM, 40, 1, 2);
+  w.data = (w.data * 100.0f).array().round();
+  Observations back = write_read(w, "");
+  EXPECT_EQ(back.kind, WAVEFORM);
+  EXPECT_TRUE(back.data == w.data);
+}
+
+TEST(ParmConvert, RegressionFormulaWithRepeatedEdges) {
+  // x = t^2 for 6 frames; delta window 2: sum_k k (x[t+k]-x[t-k]) / 10 with
+  // the first/last frame repeated beyond the ends.
+  Observations o;
+  o.kind = USER;
+  o.sample_period = 100000;
+  o.data.resize(6, 1);
+  for (int t = 0; t < 6; ++t) o.data(t, 0) = float(t * t);
+  auto x = [&](int t) { return double(std::clamp(t, 0, 5) * std::clamp(t, 0, 5)); };
+  Observations d = convert_observations(o, USER | HASDELTA, config_of(""), "t");
+  ASSERT_EQ(d.dim(), 2);
+  for (int t = 0; t < 6; ++t) {
+    double want = (1 * (x(t + 1) - x(t - 1)) + 2 * (x(t + 2) - x(t - 2))) / 10.0;
+    EXPECT_NEAR(d.data(t, 1), want, 1e-6) << t;
+    EXPECT_EQ(d.data(t, 0), o.data(t, 0));
+  }
+  // Window 1 and simple differences.
+  Observations w1 = convert_observations(o, USER | HASDELTA, config_of("DELTAWINDOW = 1\n"), "t");
+  Observations sd = convert_observations(
+      o, USER | HASDELTA, config_of("SIMPLEDIFFS = T\nDELTAWINDOW = 3\n"), "t");
+  for (int t = 0; t < 6; ++t) {
+    EXPECT_NEAR(w1.data(t, 1), (x(t + 1) - x(t - 1)) / 2.0, 1e-6);
+    EXPECT_NEAR(sd.data(t, 1), (x(t + 3) - x(t - 3)) / 6.0, 1e-6);
+  }
+  // Accelerations are the regression of the deltas; thirds of the accs.
+  Observations dat = convert_observations(o, USER | HASDELTA | HASACCS | HASTHIRD,
+                                          config_of("ACCWINDOW = 1\nTHIRDWINDOW = 1\n"), "t");
+  ASSERT_EQ(dat.dim(), 4);
+  for (int t = 0; t < 6; ++t) {
+    auto del = [&](int s) { return dat.data(std::clamp(s, 0, 5), 1); };
+    auto acc = [&](int s) { return dat.data(std::clamp(s, 0, 5), 2); };
+    EXPECT_NEAR(dat.data(t, 2), (del(t + 1) - del(t - 1)) / 2.0, 1e-5);
+    EXPECT_NEAR(dat.data(t, 3), (acc(t + 1) - acc(t - 1)) / 2.0, 1e-5);
+  }
+}
+
+TEST(ParmConvert, ZeroMeanEnergySuppressionAndRemoval) {
+  Observations o = make_obs(MFCC | HASENERGY, 7, 4, 3);  // 3 cepstra + energy
+  Observations z = convert_observations(o, MFCC | HASENERGY | HASZEROM, config_of(""), "t");
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(z.data.col(j).mean(), 0.0, 1e-5);
+  EXPECT_TRUE(z.data.col(3) == o.data.col(3));  // energy is not zero-meaned
+  Observations n = convert_observations(o, MFCC | HASENERGY | HASDELTA | HASNULLE,
+                                        config_of(""), "t");
+  ASSERT_EQ(n.dim(), 7);  // 3 + dE... : 8 components minus the static energy
+  Observations full = convert_observations(o, MFCC | HASENERGY | HASDELTA, config_of(""), "t");
+  EXPECT_TRUE(n.data.leftCols(3) == full.data.leftCols(3));
+  EXPECT_TRUE(n.data.rightCols(4) == full.data.rightCols(4));
+  // Removing qualifiers: MFCC_E_D -> MFCC keeps the 3 cepstra.
+  Observations m = convert_observations(full, MFCC, config_of(""), "t");
+  EXPECT_TRUE(m.data == o.data.leftCols(3));
+  Observations e = convert_observations(full, MFCC | HASENERGY, config_of(""), "t");
+  EXPECT_TRUE(e.data == o.data);
+}
+
+TEST(ParmRead, ExtendedNameSegmentAndLogicalName) {
+  Config none;
+  Observations all = read_observations(corpus("u1_train_005"), none);
+  Observations seg = read_observations("x=" + corpus("u1_train_005") + "[5,9]", none);
+  EXPECT_TRUE(seg.data == all.data.middleRows(5, 5));
+  Observations tail = read_observations(corpus("u1_train_005") + "[190,-1]", none);
+  EXPECT_EQ(tail.frames(), all.frames() - 190);
+  ParmSource s = read_parm_source("logical=" + corpus("u1_train_005") + "[0,1]", none);
+  EXPECT_EQ(s.name, "logical");
+  // Compressed file segments skip the A/B vectors first.
+  Observations c = read_observations(variant("u1_train_005", "compcrc") + "[3,4]", none);
+  Observations call = read_observations(variant("u1_train_005", "compcrc"), none);
+  EXPECT_TRUE(c.data == call.data.middleRows(3, 2));
 }
