@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
         case 'I': opt.mlfs.push_back(o.values[0]); opt.labels = true; break;
         case 'L': opt.label_dir = o.values[0]; opt.labels = true; break;
         case 'O': target_format = to_upper(o.values[0]); break;
-        case 'P': opt.labels = true; break;
+        case 'P': opt.out_label_format = o.values[0]; opt.labels = true; break;
         case 'X': opt.label_ext = o.values[0]; opt.labels = true; break;
         default: break;
       }

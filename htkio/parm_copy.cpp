@@ -102,6 +102,8 @@ Copier::Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep)
     raise(1019, "FixOptions: Specify label index or name but not both");
   if (opt_.labels) {
     label_opts_ = label_options_from(cfg_);
+    if (!opt_.out_label_format.empty())
+      label_opts_.target_format = label_format_from_string(opt_.out_label_format);
     store_ = std::make_unique<LabelStore>();
     store_->set_options(label_opts_);
     for (const auto& m : opt_.mlfs) store_->add_mlf(m);
@@ -187,10 +189,16 @@ void Copier::open_source(const std::string& src, bool first) {
     obs = chop_observations(obs, st, en, opt_.margin, in.name);
     if (opt_.labels) chop_labels(cur_, st, en, double(obs.sample_period));
   }
-  if (opt_.trace & 2) {
-    rep_.printf("%s file %s format: %s [%s]->[%s]\n", first ? "Opening" : "Appending",
-                src.c_str(), opt_.source_format.empty() ? "HTK" : opt_.source_format.c_str(),
-                kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str());
+  if (opt_.trace & 2) {  // HCopy's T_KINDS trace
+    const char* fmt = opt_.source_format.empty() ? "HTK" : opt_.source_format.c_str();
+    if (first)
+      rep_.printf("Source file format: %s [%s]\nTarget file format: HTK [%s]\n"
+                  "Source rate: %.0f Target rate: %.0f \n",
+                  fmt, kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str(),
+                  double(in.header.sample_period), double(obs.sample_period));
+    else
+      rep_.printf("Appending file %s format: %s [%s]->[%s]\n", src.c_str(), fmt,
+                  kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str());
   }
   const double len = obs.frames() * double(obs.sample_period);
   if (first) {

@@ -23,7 +23,8 @@ struct CopyOptions {
   int label_rep = 1;
   int aux = 0;                    // -a i: level i labels (0 = primary)
   bool labels = false;            // label output wanted (-i -l -L -X -I -G -P -x)
-  std::string label_dir, label_ext = "lab", out_label_dir, out_mlf, label_format;
+  std::string label_dir, label_ext = "lab", out_label_dir, out_mlf;
+  std::string label_format, out_label_format;  // -G -P
   std::vector<std::string> mlfs;  // -I
   std::string source_format;      // -F (or SOURCEFORMAT), "" = HTK
   int trace = 0;

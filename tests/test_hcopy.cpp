@@ -160,3 +160,39 @@ TEST(HCopy, ErrorsExitNonzeroAndLeaveNoOutput) {
   EXPECT_NE(r.err.find("ERROR [+1032]"), std::string::npos) << r.err;
   EXPECT_FALSE(exists(d / "out.usr"));
 }
+
+TEST(HCopy, LabelsFollowSegmentsAndConcatenation) {
+  // Expected texts are what HTK 3.4.1's HCopy wrote for the same commands.
+  TempDir d;
+  std::string five = slurp(golden("corpus/data/u1_train_005.usr"));
+  // A 7-frame USER file: header with 7 samples, first 7 frames of the corpus file.
+  std::string hdr = five.substr(0, 12);
+  hdr[0] = hdr[1] = hdr[2] = 0;
+  hdr[3] = 7;
+  spit(d / "a.usr", hdr + five.substr(12, 7 * 132));
+  spit(d / "b.usr", hdr + five.substr(12 + 132, 7 * 132));
+  spit(d / "a.lab", "0 200000 a w1\n200000 500000 b\n500000 700000 a w2\n");
+  spit(d / "b.lab", "0 100000 c\n100000 700000 d\n");
+  run("mkdir outl", d.path());
+  auto r = run(tool("HCopy") + " -x b -m 100000 -l outl a.usr o.usr", d.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(d / "outl/o.lab"), "a w1\n100000 400000 b\n400000 600000 a w2\n");
+  EXPECT_EQ(load(d / "o.usr").frames(), 5);  // 0.2-0.1 s to 0.5+0.1 s
+  r = run(tool("HCopy") + " -i out.mlf a.usr + b.usr o.usr", d.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(d / "out.mlf"),
+            "#!MLF!#\n\"o.lab\"\n0 200000 a w1\n200000 500000 b\n500000 700000 a w2\n"
+            "700000 800000 c\n800000 1400000 d\n.\n");
+  r = run(tool("HCopy") + " -a 2 -n 2 2 -l outl a.usr o2.usr", d.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(d / "outl/o2.lab"), "0 200000 a w2\n");
+  // HTK requires both indices of -n: a lone index is an error.
+  r = run(tool("HCopy") + " -n 2 -l outl a.usr o3.usr", d.path());
+  EXPECT_NE(r.err.find("ERROR [+1030]  FixLabIdxs"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(d / "o3.usr"));
+  r = run(tool("HCopy") + " -x q -l outl a.usr o3.usr", d.path());
+  EXPECT_NE(r.err.find("ERROR [+6571]"), std::string::npos) << r.err;
+  r = run(tool("HCopy") + " -L nodir a.usr o3.usr", d.path());
+  EXPECT_NE(r.err.find("ERROR [+6510]"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(d / "o3.usr"));
+}
