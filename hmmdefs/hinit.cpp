@@ -1,0 +1,322 @@
+#include "hmmdefs/hinit.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "hmmdefs/hinit_outp.h"
+#include "hmmdefs/likelihood.h"
+#include "hmmdefs/mmf.h"
+#include "hmmdefs/viterbi_segment.h"
+#include "htkio/error.h"
+#include "htkio/strings.h"
+
+namespace ghtk {
+namespace {
+
+// Counts in HTK's single precision: the means and variances accumulate
+// deviations from the current mean, the weights and transitions frame
+// counts.
+struct VecAcc {
+  std::vector<float> sum;
+  float occ = 0.0f;
+};
+struct TransAcc {
+  std::vector<float> tran, occ;  // N x N, N
+};
+
+class HInitEstimator {
+ public:
+  HInitEstimator(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HInitOptions& o,
+                 Reporter& rep)
+      : hs_(hs), hmm_(hmm), segs_(segs), o_(o), rep_(rep), N_(hmm.num_states),
+        swidth_(hs.opts.swidth), offsets_(stream_offsets(swidth_)),
+        floors_(variance_floors(hs, o.min_var)), var_uses_(variance_uses(hs)) {}
+
+  void run() {
+    if (rep_.tracing(1)) rep_.print("Starting Estimation Process\n");
+    if (o_.uniform) uniform_segmentation();
+    attach();
+    ViterbiAligner aligner(hmm_, swidth_);
+    Alignment al;
+    float total = float(LZERO);
+    bool converged = false;
+    int iter = 1;
+    for (; !converged && iter <= o_.max_iter; ++iter) {
+      zero();
+      float p = 0.0f;
+      for (int i = 0; i < segs_.count(); ++i) {
+        aligner.align(segs_, i, al);
+        p += al.log_prob;
+        count(i, al);
+      }
+      p /= float(segs_.count());
+      const float delta = p - total;
+      converged = iter > 1 && std::fabs(delta) < o_.epsilon;
+      if (!converged) update();
+      total = p;
+      if (rep_.tracing(1)) {
+        rep_.printf("Iteration %d: Average LogP =%12.5f", iter, total);
+        if (iter > 1)
+          rep_.printf("  Change =%12.5f\n", delta);
+        else
+          rep_.print("\n");
+      }
+    }
+    if (rep_.tracing(1))
+      rep_.printf("Estimation %s at iteration %d\n", converged ? "converged" : "aborted", iter);
+  }
+
+ private:
+  StreamElem& stream(int j, int s) { return hmm_.state(j).streams[s]; }
+
+  void uniform_segmentation() {
+    const int ns = N_ - 2;
+    const int S = int(swidth_.size());
+    // frames[j][s]: the stream-s parts of the frames given to state j.
+    std::vector<std::vector<std::vector<const float*>>> frames(
+        N_, std::vector<std::vector<const float*>>(S));
+    for (int i = 0; i < segs_.count(); ++i) {
+      const int len = segs_.length(i);
+      const float per_state = float(len) / float(ns);
+      if (per_state < 1.0f) raise(2122, strf("UCollectData: segment too short[%d]", len));
+      for (int t = 0; t < len; ++t) {
+        // HTK's float rounding: (t/per_state)+2 may round up to the next state.
+        const int j = int(float(t) / per_state + 2.0f) - 1;
+        for (int s = 0; s < S; ++s) frames[j][s].push_back(segs_.frame(i, t) + offsets_[s]);
+      }
+    }
+    for (int j = 1; j <= ns; ++j)
+      for (int s = 0; s < S; ++s) {
+        StreamElem& se = stream(j, s);
+        const std::vector<const float*>& items = frames[j][s];
+        const std::vector<Cluster> cl = flat_cluster(items, swidth_[s], se.num_mix(), o_.cluster);
+        for (int m = 0; m < se.num_mix(); ++m) {
+          MixPdf& mp = *se.mix[m].pdf;
+          if (o_.update & UpMixes) se.mix[m].weight = float(cl[m].size) / float(items.size());
+          if (o_.update & UpMeans) mp.mean->v = cl[m].mean;
+          if (o_.update & UpVars)
+            for (int k = 0; k < swidth_[s]; ++k)
+              mp.var->v[k] = cl[m].var[k] < floors_[s][k] ? floors_[s][k] : cl[m].var[k];
+        }
+      }
+    fix_model_gconsts();
+  }
+
+  void fix_model_gconsts() {
+    for (int j = 1; j + 1 < N_; ++j)
+      for (StreamElem& se : hmm_.state(j).streams)
+        for (MixtureElem& me : se.mix)
+          if (me.weight > MINMIX) fix_diag_gconst(*me.pdf);
+  }
+
+  void attach() {
+    for (int j = 1; j + 1 < N_; ++j)
+      for (int s = 0; s < int(swidth_.size()); ++s) {
+        StreamElem& se = stream(j, s);
+        wt_[&se].sum.assign(se.num_mix(), 0.0f);
+        for (MixtureElem& me : se.mix) {
+          mu_[me.pdf->mean.get()].sum.assign(swidth_[s], 0.0f);
+          va_[me.pdf->var.get()].sum.assign(swidth_[s], 0.0f);
+        }
+      }
+    tr_.tran.assign(size_t(N_) * N_, 0.0f);
+    tr_.occ.assign(N_, 0.0f);
+  }
+
+  void zero() {
+    auto clear = [](auto& accs) {
+      for (auto& kv : accs) {
+        std::fill(kv.second.sum.begin(), kv.second.sum.end(), 0.0f);
+        kv.second.occ = 0.0f;
+      }
+    };
+    clear(wt_);
+    clear(mu_);
+    clear(va_);
+    std::fill(tr_.tran.begin(), tr_.tran.end(), 0.0f);
+    std::fill(tr_.occ.begin(), tr_.occ.end(), 0.0f);
+  }
+
+  void count(int seg, const Alignment& al) {
+    const int T = segs_.length(seg);
+    int last = 0;  // the entry state precedes the first frame
+    for (int t = 0; t < T; ++t) {
+      const int j = al.state[t];
+      if (o_.update & (UpMeans | UpVars | UpMixes))
+        for (int s = 0; s < int(swidth_.size()); ++s) {
+          StreamElem& se = stream(j, s);
+          const int m = al.mix[s][t];
+          if (se.num_mix() > 1 && (o_.update & UpMixes)) {
+            VecAcc& wa = wt_[&se];
+            wa.occ += 1.0f;
+            wa.sum[m] += 1.0f;
+          }
+          const MixPdf& mp = *se.mix[m].pdf;
+          VecAcc& ma = mu_[mp.mean.get()];
+          VecAcc& va = va_[mp.var.get()];
+          ma.occ += 1.0f;
+          va.occ += 1.0f;
+          const float* v = segs_.frame(seg, t) + offsets_[s];
+          const float* mean = mp.mean->v.data();
+          for (int k = 0; k < swidth_[s]; ++k) {
+            const float x = v[k] - mean[k];
+            ma.sum[k] += x;
+            if (o_.update & UpVars) va.sum[k] += x * x;
+          }
+        }
+      if (o_.update & UpTrans) {
+        tr_.occ[last] += 1.0f;
+        tr_.tran[size_t(last) * N_ + j] += 1.0f;
+        last = j;
+        if (t == T - 1) {
+          tr_.occ[j] += 1.0f;
+          tr_.tran[size_t(j) * N_ + N_ - 1] += 1.0f;
+        }
+      }
+    }
+  }
+
+  void update() {
+    std::unordered_map<const ParamVec*, bool> done;
+    const VecAcc* last_mean = nullptr;   // as HTK: the mean handled last
+    std::vector<float> old_mean;
+    for (int j = 1; j + 1 < N_; ++j)
+      for (int s = 0; s < int(swidth_.size()); ++s) {
+        StreamElem& se = stream(j, s);
+        if (se.num_mix() > 1 && (o_.update & UpMixes)) update_weights(j, s, se);
+        if (!(o_.update & (UpMeans | UpVars))) continue;
+        for (int m = 0; m < se.num_mix(); ++m) {
+          MixPdf& mp = *se.mix[m].pdf;
+          if (!done[mp.mean.get()]) {
+            VecAcc& ma = mu_[mp.mean.get()];
+            update_mean(j, s, m, ma, mp.mean->v);
+            last_mean = &ma;
+            done[mp.mean.get()] = true;
+          }
+          if (!done[mp.var.get()]) {
+            if (o_.update & UpVars) update_var(j, s, m, mp, last_mean->sum);
+            done[mp.var.get()] = true;
+          }
+        }
+      }
+    if (o_.update & UpTrans) update_trans();
+  }
+
+  void update_weights(int j, int s, StreamElem& se) {
+    const VecAcc& wa = wt_[&se];
+    if (wa.occ == 0.0f) raise(2127, strf("UpWeights: zero occ i=%d/s=%d", j + 1, s + 1));
+    float sum = 0.0f;
+    for (int m = 0; m < se.num_mix(); ++m) {
+      sum += wa.sum[m];
+      se.mix[m].weight = wa.sum[m] / wa.occ;
+    }
+    if (std::fabs(sum - wa.occ) / sum > 0.001) raise(2190, "UpWeights: mix weight sum error");
+  }
+
+  // Leaves the old mean in the accumulator, as HTK does, for update_var.
+  void update_mean(int j, int s, int m, VecAcc& ma, std::vector<float>& mean) {
+    if (ma.occ == 0.0f)
+      raise(2127, strf("UpMeans: zero occ i=%d/s=%d/m=%d", j + 1, s + 1, m + 1));
+    for (size_t k = 0; k < mean.size(); ++k) {
+      const float x = mean[k] + ma.sum[k] / ma.occ;
+      ma.sum[k] = mean[k];
+      if (o_.update & UpMeans) mean[k] = x;
+    }
+  }
+
+  void update_var(int j, int s, int m, MixPdf& mp, const std::vector<float>& old_mean) {
+    const VecAcc& va = va_[mp.var.get()];
+    if (va.occ == 0.0f)
+      raise(2127, strf("UpVars: zero occ i=%d/s=%d/m=%d", j + 1, s + 1, m + 1));
+    const bool shared = var_uses_[mp.var.get()] > 1;
+    const std::vector<float>& floor = floors_[s];
+    std::vector<float>& var = mp.var->v;
+    const std::vector<float>& mean = mp.mean->v;
+    for (size_t k = 0; k < var.size(); ++k) {
+      const float x = shared ? 0.0f : mean[k] - old_mean[k];
+      const float z = va.sum[k] / va.occ - x * x;
+      var[k] = z < floor[k] ? floor[k] : z;
+    }
+    fix_diag_gconst(mp);
+  }
+
+  void update_trans() {
+    TransMat& tr = *hmm_.trans;
+    for (int i = 0; i + 1 < N_; ++i) {
+      const float occ = tr_.occ[i];
+      if (occ == 0.0f) raise(2127, strf("UpTrans: zero occ in state %d", i + 1));
+      float* row = &tr.logp[size_t(i) * N_];
+      row[0] = float(LZERO);
+      float sum = 0.0f;
+      for (int k = 1; k < N_; ++k) {
+        row[k] = tr_.tran[size_t(i) * N_ + k] / occ;
+        sum += row[k];
+      }
+      if (std::fabs(sum - 1.0) > 0.001) raise(2190, strf("UpTrans: row %d, sum=%f", i + 1, sum));
+      for (int k = 1; k < N_; ++k) {
+        const float x = row[k] / sum;
+        row[k] = x < MINLARG ? float(LZERO) : float(std::log(double(x)));
+      }
+    }
+  }
+
+  HmmSet& hs_;
+  HmmDef& hmm_;
+  const SegmentStore& segs_;
+  const HInitOptions& o_;
+  Reporter& rep_;
+  const int N_;
+  std::vector<int> swidth_, offsets_;
+  std::vector<std::vector<float>> floors_;
+  std::unordered_map<const ParamVec*, int> var_uses_;
+  std::unordered_map<const StreamElem*, VecAcc> wt_;
+  std::unordered_map<const ParamVec*, VecAcc> mu_, va_;
+  TransAcc tr_;
+};
+
+std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HInitJob& job) {
+  const HInitOptions& o = job.opt;
+  std::string h = strf("%s HMM %s . . . \n", o.uniform ? "Initialising " : "Updating ",
+                       job.model_file.c_str());
+  h += hmm_profile(hs, hmm);
+  h += strf(" SegLab   :  %s\n", job.label.empty() ? "NONE" : job.label.c_str());
+  h += strf(" maxIter  :  %d\n", o.max_iter);
+  h += strf(" epsilon  :  %f\n", o.epsilon);
+  h += strf(" minSeg   :  %d\n", o.min_seg);
+  h += " Updating :  ";
+  if (o.update & UpMeans) h += "Means ";
+  if (o.update & UpVars) h += "Variances ";
+  if (o.update & UpMixes) h += "MixWeights/DProbs ";
+  if (o.update & UpTrans) h += "TransProbs";
+  h += "\n\n - system is ";
+  h += hs.kind == HSetKind::Shared ? "SHARED\n" : "PLAIN\n";
+  return h;
+}
+
+}  // namespace
+
+void hinit_estimate(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HInitOptions& o,
+                    Reporter& rep) {
+  HInitEstimator(hs, hmm, segs, o, rep).run();
+}
+
+void run_hinit(const HInitJob& job, Reporter& rep) {
+  LoadedModel m = load_trainer_model(job, 2128, "Initialise", rep);
+  if (rep.trace() > 0) {
+    rep.print(header_text(m.hs, *m.hmm, job));
+    rep.flush();
+  }
+  SegmentStore segs(m.hs.opts.vec_size);
+  load_job_segments(job, m.hs, 2150, m.hmm->num_states - 2, segs);
+  if (segs.count() < job.opt.min_seg)
+    raise(2121, strf("HInit: Too Few Observation Sequences [%d]", segs.count()));
+  if (rep.tracing(1)) rep.printf("%d Observation Sequences Loaded\n", segs.count());
+  hinit_estimate(m.hs, *m.hmm, segs, job.opt, rep);
+  if (!job.out_name.empty()) rename_hmm(m.hs, *m.hmm, job.out_name);
+  save_hmm_set(m.hs, job.out_dir, "", "", job.binary, m.mcfg);
+  if (rep.tracing(1))
+    rep.printf("Output written to directory %s\n",
+               job.out_dir.empty() ? "current" : job.out_dir.c_str());
+}
+
+}  // namespace ghtk
