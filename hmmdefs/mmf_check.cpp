@@ -82,6 +82,10 @@ struct Checker {
 }  // namespace
 
 void check_hmm_set(HmmSet& hs) {
+  int sum = 0;
+  for (int w : hs.opts.swidth) sum += w;
+  if (sum != hs.opts.vec_size)
+    raise(7030, strf("CheckHSet: stream widths add up to %d, vector size is %d", sum, hs.opts.vec_size));
   Checker c{hs.opts, {}};
   for (HmmDef* h : hs.physical_hmms()) c.hmm(*h);
 }

@@ -59,6 +59,12 @@ class MmfSource {
   bool read_short(short& v, bool binary);
   bool read_float(float& v, bool binary);
   bool read_floats(float* v, int n, bool binary);
+  // False if the rest of the file is too short to hold n numbers, so that
+  // a corrupt size cannot make us allocate gigabytes.
+  bool can_hold(size_t n, bool binary) const {
+    size_t left = pos_ < data_.size() ? data_.size() - pos_ : 0;
+    return n <= (binary ? left / 4 : left);
+  }
 
  private:
   int get() { return pos_ < data_.size() ? static_cast<unsigned char>(data_[pos_++]) : -1; }

@@ -45,7 +45,7 @@ void MmfParser::get_option(int& nstate) {
       if (!src_.read_string(o.hmm_set_id)) src_.error("HMM identifier expected");
       break;
     case Sym::VecSize:
-      if (!src_.read_short(v, tok_.binary)) src_.error("Vector Size Expected");
+      if (!src_.read_short(v, tok_.binary) || v < 0) src_.error("Vector Size Expected");
       warn_change(o.vec_size == v, "vecSize");
       o.vec_size = v;
       break;
@@ -56,7 +56,7 @@ void MmfParser::get_option(int& nstate) {
       std::vector<int> w(v);
       for (int& x : w) {
         short s = 0;
-        if (!src_.read_short(s, tok_.binary)) src_.error("Stream Widths Expected");
+        if (!src_.read_short(s, tok_.binary) || s < 1) src_.error("Stream Widths Expected");
         x = s;
       }
       warn_change(o.num_streams() == v, "swidth[0]");
@@ -147,6 +147,8 @@ TriMatPtr MmfParser::get_covar() {
   if (tok_.sym == Sym::InvCovar || tok_.sym == Sym::LltCovar) {
     short n = 0;
     if (!src_.read_short(n, tok_.binary) || n < 1) src_.error("Size of Inv Covariance expected");
+    if (!src_.can_hold(static_cast<size_t>(n) * (n + 1) / 2, tok_.binary))
+      src_.error("Inverse/LLT Covariance Matrix expected");
     m = std::make_shared<TriMat>();
     m->n = n;
     m->v.resize(static_cast<size_t>(n) * (n + 1) / 2);
@@ -169,6 +171,7 @@ TransPtr MmfParser::get_trans_mat() {
     short n = 0;
     if (!src_.read_short(n, tok_.binary)) src_.error("Size of Transition matrix expected");
     if (n < 1) raise(7031, strf("GetTransMat: Bad size of transition matrix: %d in ", n) + src_.name());
+    if (!src_.can_hold(static_cast<size_t>(n) * n, tok_.binary)) src_.error("Transition Matrix expected");
     t = std::make_shared<TransMat>();
     t->n = n;
     t->logp.resize(static_cast<size_t>(n) * n);

@@ -144,6 +144,59 @@ TEST(MmfErrors, TransitionRowSum) {
   EXPECT_NE(Case::inner(e).text.find("Bad Trans Mat Sum in Row 2"), std::string::npos) << e.what();
 }
 
+TEST(MmfErrors, StreamWidthsAgainstVecSize) {
+  Case c;
+  HtkError e = c.load(std::string("~o <VECSIZE> 3 <STREAMINFO> 2 1 1 <USER>\n") + kModel);
+  EXPECT_EQ(Case::inner(e).code, 7030);
+  EXPECT_NE(Case::inner(e).text.find("stream widths add up to 2"), std::string::npos) << e.what();
+}
+
+TEST(MmfErrors, HugeSizesAreRejectedNotAllocated) {
+  Case c;
+  EXPECT_EQ(Case::inner(c.load(std::string(kOpts) + replace(kModel, "<TRANSP> 3", "<TRANSP> 30000"))).code, 7050);
+  Case d;
+  std::string full = "~o <VECSIZE> 2 <USER> <FULLC>\n~i \"x\" <INVCOVAR> 30000 1 2 3\n";
+  EXPECT_EQ(Case::inner(d.load(full + kModel)).code, 7050);
+}
+
+TEST(MmfErrors, MutatedFilesNeverCrash) {
+  // Every corruption of a small tied MMF is either loaded or rejected with
+  // an HtkError; none may crash or hang.
+  std::string good = ghtk::test::slurp(ghtk::test::source("tests/data/mmf/tied.mmf"));
+  std::string bin;
+  {
+    Case c;
+    ghtk::test::spit(c.dir / "t", good);
+    HmmSet hs = load_hmm_set({c.dir / "t"}, "", MmfConfig{});
+    bin = format_mmf(hs, 1, true, MmfConfig{});
+  }
+  uint32_t seed = 12345;
+  auto rnd = [&](uint32_t n) { seed = seed * 1103515245u + 12345u; return (seed >> 8) % n; };
+  const char junk[] = " <>~:.#\"0123456789-e\n\x00\x15\x04\xff";
+  int loaded = 0, rejected = 0;
+  for (int i = 0; i < 300; ++i) {
+    std::string s = i % 2 ? good : bin;
+    for (int k = 0, n = 1 + rnd(3); k < n; ++k) {
+      size_t p = rnd(static_cast<uint32_t>(s.size()));
+      switch (rnd(3)) {
+        case 0: s[p] = junk[rnd(sizeof junk - 1)]; break;
+        case 1: s.erase(p, 1 + rnd(8)); break;
+        default: s.insert(p, 1, junk[rnd(sizeof junk - 1)]); break;
+      }
+    }
+    Case c;
+    ghtk::test::spit(c.dir / "mmf", s);
+    try {
+      load_hmm_set({c.dir / "mmf"}, "", MmfConfig{});
+      ++loaded;
+    } catch (const HtkError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 100);
+  EXPECT_EQ(loaded + rejected, 300);
+}
+
 TEST(MmfErrors, TransitionMatrixSize) {
   Case c;
   HtkError e = c.load(std::string(kOpts) + replace(kModel, "<TRANSP> 3\n0 1 0\n0 0.5 0.5\n0 0 0",
