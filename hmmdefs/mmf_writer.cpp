@@ -202,6 +202,7 @@ void Writer::trans(const TransMat& t, bool in_macro) {
 }
 
 void Writer::hmm(const HmmDef& h) {
+  if (h.num_states == 0 || !h.trans) raise(7030, "PutHMMDef: model " + h.name + " has no definition");
   macro_header('h', h.name);
   sym(Sym::BeginHmm);
   nl();
