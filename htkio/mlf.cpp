@@ -299,6 +299,9 @@ MlfWriter::MlfWriter(const std::string& path, const LabelOptions& options)
     : path_(path), options_(options), text_("#!MLF!#\n") {}
 
 void MlfWriter::add(const std::string& entry_name, const Transcription& t) {
+  if (options_.target_format != LabelFormat::HTK)
+    raise(6572, std::string("LSave: cant save to MLF in ") +
+                    (options_.target_format == LabelFormat::ESPS ? "ESPS" : "TIMIT") + " format");
   text_ += "\"" + entry_name + "\"\n";
   text_ += format_label_text(t, options_);
   text_ += ".\n";
