@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -118,4 +119,61 @@ TEST(HList, UsageOnNoArguments) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("USAGE: HList [options] file ..."), std::string::npos);
   EXPECT_NE(r.out.find(" -z "), std::string::npos);
+}
+
+TEST(HList, EnergyStreamsAndSuppressionAsHtk) {
+  // An MFCC_E file of 3 frames (3 cepstra + energy) listed as MFCC_E_N_D_A;
+  // the expected text is HTK 3.4.1's HList output for the same file.
+  TempDir d;
+  std::string f = std::string("\0\0\0\x03\0\x01\x86\xa0\0\x10\0\x46", 12);
+  for (int t = 0; t < 3; ++t)
+    for (int j = 0; j < 4; ++j) {
+      float v = (t + 1) * (j + 1) * 0.5f - j;
+      unsigned char b[4];
+      std::memcpy(b, &v, 4);
+      f += std::string{char(b[3]), char(b[2]), char(b[1]), char(b[0])};
+    }
+  spit(d / "tiny.htk", f);
+  spit(d / "en.cfg", "TARGETKIND = MFCC_E_N_D_A\n");
+  auto r = run(tool("HList") + " -C en.cfg -n 2 -o -t -i 4 tiny.htk", d.path());
+  EXPECT_EQ(r.out, R"(---------------- Target ----------------
+  Sample Bytes:  44     
+  Sample Kind:   MFCC_E_D_N_A
+  Num Comps:     11     
+  Sample Period: 10000.0 us
+  Num Samples:   3      
+  File Format:   HTK
+-------- Observation Structure ---------
+x.1:    MFCC-1  MFCC-2  MFCC-3   Del-1
+         Del-2   Del-3   Acc-1   Acc-2
+         Acc-3
+x.2:      DelE    AccE
+------------ Samples: 0->-1 ------------
+0.1:     0.500   0.000  -0.500   0.250
+         0.500   0.750   0.005   0.010
+         0.015
+0.2:     1.000   0.020
+1.1:     1.000   1.000   1.000   0.300
+         0.600   0.900   0.000   0.000
+         0.000
+1.2:     1.200   0.000
+2.1:     1.500   2.000   2.500   0.250
+         0.500   0.750  -0.005  -0.010
+        -0.015
+2.2:     1.000  -0.020
+----------------- END ------------------
+)");
+  r = run(tool("HList") + " -C en.cfg -n 4 -o -e 0 tiny.htk", d.path());
+  EXPECT_EQ(r.out, R"(-------------------------------- Observation Structure ---------------------------------
+x.1:    MFCC-1  MFCC-2  MFCC-3
+x.2:     Del-1   Del-2   Del-3
+x.3:     Acc-1   Acc-2   Acc-3
+x.4:      DelE    AccE
+------------------------------------ Samples: 0->0 -------------------------------------
+0.1:     0.500   0.000  -0.500
+0.2:     0.250   0.500   0.750
+0.3:     0.005   0.010   0.015
+0.4:     1.000   0.020
+----------------------------------------- END ------------------------------------------
+)");
 }
