@@ -137,7 +137,12 @@ void Decoder::step_hmm1(int node) {
   const int N = h.n;
   Tok* s = toks(node);
   Tok max = null_tok();
-  for (int j = 1; j < N - 1; ++j) {
+  // Every state reads the tokens of the previous frame. When no state has
+  // a predecessor after it (left-to-right models) updating from the last
+  // state down keeps those intact without a copy; otherwise go through buf_.
+  Tok* dst = h.forward_only ? s : buf_.data();
+  for (int jj = 1; jj < N - 1; ++jj) {
+    const int j = h.forward_only ? N - 1 - jj : jj;
     int i = h.lo[j];
     Tok res = s[i];
     res.like += h.t(i, j);
@@ -158,10 +163,11 @@ void Decoder::step_hmm1(int node) {
     } else {
       res = null_tok();
     }
-    buf_[j] = res;
+    dst[j] = res;
   }
   s[0] = null_tok();  // entry tokens are valid for one frame only
-  for (int j = 1; j < N - 1; ++j) s[j] = buf_[j];
+  if (!h.forward_only)
+    for (int j = 1; j < N - 1; ++j) s[j] = buf_[j];
   if (max.like > gen_max_.like) gen_max_ = max;
   max_[node] = static_cast<float>(max.like);
 

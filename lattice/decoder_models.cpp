@@ -28,6 +28,8 @@ DecoderHmm compile_hmm(const HmmDef& def) {
     h.hi[j] = hi;
   }
   h.tee = h.t(0, N - 1) > LSMALL;
+  h.forward_only = true;
+  for (int j = 1; j < N - 1; ++j) h.forward_only = h.forward_only && h.hi[j] <= j;
   return h;
 }
 
@@ -80,7 +82,7 @@ bool DecoderModels::build_exact(const HmmSet& hs) {
     }
   dim_ = compiled_.vec_size();
   ngauss_ = static_cast<int>(gauss.size()) - 1;
-  const int ngroups = (ngauss_ + kLanes - 1) / kLanes;
+  const int ngroups = num_blocks() * kBlock;
   mean_.assign(static_cast<size_t>(ngroups) * dim_ * kLanes, 0.0f);
   ivar_.assign(mean_.size(), 0.0f);
   gconst_.assign(static_cast<size_t>(ngroups) * kLanes, 0.0f);
@@ -119,37 +121,48 @@ LikelihoodCache DecoderModels::make_cache() const {
   LikelihoodCache c;
   c.state.assign(num_states() + 1, 0.0f);
   c.state_stamp.assign(num_states() + 1, -1);
-  const int ngroups = (ngauss_ + kLanes - 1) / kLanes;
-  c.group.assign(static_cast<size_t>(ngroups) * kLanes, 0.0f);
-  c.group_stamp.assign(ngroups, -1);
+  c.group.assign(static_cast<size_t>(num_blocks()) * kBlock * kLanes, 0.0f);
+  c.group_stamp.assign(num_blocks(), -1);
   return c;
 }
 
-// kLanes Gaussians at once; lane l sums its dimensions in order, in single
-// precision, exactly as HTK's IDOutP does for one Gaussian.
-void DecoderModels::eval_group(int g, const float* x, float* out) const {
-  const float* mu = mean_.data() + static_cast<size_t>(g) * dim_ * kLanes;
-  const float* iv = ivar_.data() + static_cast<size_t>(g) * dim_ * kLanes;
-  Lanes sum, m, v, xd;
-  __builtin_memcpy(&sum, gconst_.data() + static_cast<size_t>(g) * kLanes, sizeof(Lanes));
+// kBlock groups of kLanes Gaussians at once: every lane sums its
+// dimensions in order, in single precision, exactly as HTK's IDOutP does
+// for one Gaussian; the groups are independent chains, so the CPU overlaps
+// them. Compiled for AVX2 too, picked at run time (no FMA: the products
+// are rounded as HTK rounds them).
+__attribute__((target_clones("avx2", "default")))
+void DecoderModels::eval_block(int b, const float* x, float* out) const {
+  const size_t stride = static_cast<size_t>(dim_) * kLanes;
+  const float* mu = mean_.data() + static_cast<size_t>(b) * kBlock * stride;
+  const float* iv = ivar_.data() + static_cast<size_t>(b) * kBlock * stride;
+  Lanes sum[kBlock];
+  for (int k = 0; k < kBlock; ++k)
+    __builtin_memcpy(&sum[k], gconst_.data() + (static_cast<size_t>(b) * kBlock + k) * kLanes,
+                     sizeof(Lanes));
   for (int d = 0; d < dim_; ++d) {
-    __builtin_memcpy(&m, mu + d * kLanes, sizeof(Lanes));
-    __builtin_memcpy(&v, iv + d * kLanes, sizeof(Lanes));
+    Lanes xd;
     for (int l = 0; l < kLanes; ++l) xd[l] = x[d];
-    Lanes xmm = xd - m;
-    sum += xmm * xmm * v;
+    for (int k = 0; k < kBlock; ++k) {
+      Lanes m, v;
+      __builtin_memcpy(&m, mu + k * stride + d * kLanes, sizeof(Lanes));
+      __builtin_memcpy(&v, iv + k * stride + d * kLanes, sizeof(Lanes));
+      Lanes xmm = xd - m;
+      sum[k] += xmm * xmm * v;
+    }
   }
-  for (int l = 0; l < kLanes; ++l) out[l] = -0.5f * sum[l];
+  for (int k = 0; k < kBlock; ++k)
+    for (int l = 0; l < kLanes; ++l) out[k * kLanes + l] = -0.5f * sum[k][l];
 }
 
 float DecoderModels::exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const {
   auto gauss = [&](int m) {
-    const int g = (m - 1) / kLanes;
-    if (c.group_stamp[g] != stamp) {
-      eval_group(g, x, c.group.data() + static_cast<size_t>(g) * kLanes);
-      c.group_stamp[g] = stamp;
+    const int b = (m - 1) / (kLanes * kBlock);
+    if (c.group_stamp[b] != stamp) {
+      eval_block(b, x, c.group.data() + static_cast<size_t>(b) * kLanes * kBlock);
+      c.group_stamp[b] = stamp;
     }
-    return c.group[static_cast<size_t>(g) * kLanes + (m - 1) % kLanes];
+    return c.group[m - 1];
   };
   const int b = first_comp_[j], e = first_comp_[j + 1];
   if (e - b == 1) return gauss(comps_[b].gauss);

@@ -28,13 +28,14 @@ struct DecoderHmm {
   std::vector<int> state;    // dense state index of emitting state j (1..n-2), else 0
   std::vector<int> lo, hi;   // for state j (1..n-1): predecessors lo[j]..hi[j]
   bool tee = false;          // entry->exit transition present
+  bool forward_only = false; // no emitting state has a predecessor after it
   float t(int i, int j) const { return trans[i * n + j]; }
 };
 
 // Per-decoder scratch for the once-per-frame likelihood cache.
 struct LikelihoodCache {
-  std::vector<float> state, group;   // values
-  std::vector<int> state_stamp, group_stamp;
+  std::vector<float> state, group;   // values (group: by Gaussian, in blocks)
+  std::vector<int> state_stamp, group_stamp;  // frame of each value (group: per block)
   void reset() {
     std::fill(state_stamp.begin(), state_stamp.end(), -1);
     std::fill(group_stamp.begin(), group_stamp.end(), -1);
@@ -43,7 +44,8 @@ struct LikelihoodCache {
 
 class DecoderModels {
  public:
-  static constexpr int kLanes = 8;
+  static constexpr int kLanes = 8;   // Gaussians per SIMD vector
+  static constexpr int kBlock = 4;   // vectors evaluated together
 
   // hs must be loaded (indexes set).
   explicit DecoderModels(const HmmSet& hs);
@@ -75,7 +77,8 @@ class DecoderModels {
     float log_weight;
   };
   float exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const;
-  void eval_group(int g, const float* x, float* out) const;
+  void eval_block(int b, const float* x, float* out) const;
+  int num_blocks() const { return (ngauss_ + kLanes * kBlock - 1) / (kLanes * kBlock); }
   bool build_exact(const HmmSet& hs);
 
   CompiledHmmSet compiled_;
