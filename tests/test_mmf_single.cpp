@@ -7,6 +7,7 @@
 #include "hmmdefs/likelihood.h"
 #include "hmmdefs/mmf.h"
 #include "htkio/error.h"
+#include "htkio/report.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;
@@ -90,6 +91,22 @@ TEST(SingleModel, UnloadedModelCannotBeWritten) {
   EXPECT_EQ(ghtk::test::expect_htk_error([&] { format_hmm_file(hs, *hs.physical_hmms()[0], false, MmfConfig{}); })
                 .code(),
             7030);
+}
+
+TEST(Options, ChangingFrozenOptionsWarnsAsHtk) {
+  ghtk::test::TempDir dir;
+  ghtk::test::spit(dir / "o1", "~o <VECSIZE> 2 <USER>\n");
+  ghtk::test::spit(dir / "o2", "~o <VECSIZE> 2 <MFCC>\n~h \"m\" <BEGINHMM> <NUMSTATES> 3 <STATE> 2 <MEAN> 2 0 0 "
+                               "<VARIANCE> 2 1 1 <TRANSP> 3 0 1 0 0 0.5 0.5 0 0 0 <ENDHMM>\n");
+  std::FILE* f = std::tmpfile();
+  Reporter rep("HHEd", f);
+  HmmSet hs = load_hmm_set({dir / "o1", dir / "o2"}, "", MmfConfig{}, &rep);
+  EXPECT_EQ(hs.opts.parm_kind, ParmKind(MFCC));
+  std::rewind(f);
+  char buf[256] = {0};
+  size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  EXPECT_EQ(std::string(buf, n), " WARNING [-7032]  OWarn: change HMM Set parmKind in HHEd\n");
 }
 
 }  // namespace
