@@ -56,7 +56,13 @@ void check_data(const std::string& fn, const Observations& obs, const DataCheck&
 int visit_segments(const std::string& data_file, const SegmentSource& src,
                    const DataCheck& check, const SegmentFilter& keep,
                    const std::function<void(const float*, int)>& visit) {
-  const Observations obs = read_observations(data_file, *src.config);
+  Observations obs;
+  try {
+    obs = read_observations(data_file, *src.config);
+  } catch (HtkError& e) {
+    e.wrap(check.code, "LoadFile: Config parameters invalid");
+    throw;
+  }
   check_data(data_file, obs, check);
   const int n = obs.frames();
   if (src.label.empty()) {

@@ -19,6 +19,11 @@ namespace {
 constexpr int T_TOP = 1;
 
 ParmKind plain_kind(ParmKind k) { return k & ~(HASCRCC | HASCOMPX); }
+
+uint64_t next_serial() {
+  static std::atomic<uint64_t> n{0};
+  return ++n;
+}
 }  // namespace
 
 std::string make_output_name(const std::string& file, const std::string& dir,
@@ -29,6 +34,7 @@ std::string make_output_name(const std::string& file, const std::string& dir,
 }
 
 struct HVite::Impl {
+  uint64_t serial = next_serial();
   HmmSet hs;
   std::unique_ptr<DecoderModels> models;
   Dictionary dict;
@@ -152,7 +158,29 @@ bool HVite::decode(const std::string& file, const Network& net, FileOutcome& out
 
   DecoderOptions dopt = opt_.dec;
   dopt.gen_beam = beam;
-  Decoder dec(net, m, dopt);
+  // A thread keeps its decoder while the network stays the same, so its
+  // token slots and record pools are made once, not once per file.
+  // (Only the recognition network lives long enough; the HVite object's
+  // serial number tells a new object's network from an old one.)
+  thread_local struct {
+    uint64_t serial = 0;
+    double beam = 0;
+    std::unique_ptr<Decoder> dec;
+  } cached;
+  std::unique_ptr<Decoder> local;
+  Decoder* decp;
+  if (&net == impl_->net.get()) {
+    if (!cached.dec || cached.serial != impl_->serial || cached.beam != beam) {
+      cached.dec = std::make_unique<Decoder>(net, m, dopt);
+      cached.serial = impl_->serial;
+      cached.beam = beam;
+    }
+    decp = cached.dec.get();
+  } else {
+    local = std::make_unique<Decoder>(net, m, dopt);
+    decp = local.get();
+  }
+  Decoder& dec = *decp;
   dec.start();
   for (int t = 0; t < obs.frames(); ++t) dec.process(obs.data.row(t).data());
   DecodeResult res = dec.finish(opt_.force_out);
