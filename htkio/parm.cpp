@@ -40,6 +40,25 @@ int component_bytes(ParmKind kind) {
   return 4;
 }
 
+// The 12-byte header with HTK's sanity limits (ReadHTKHeader).
+ParmHeader decode_header(const unsigned char* p, size_t size, bool big, const char* fname) {
+  if (size < 12)
+    raise(6313, strf("OpenParmChannel: cannot read HTK Header in File %s (%zu bytes)", fname,
+                     size));
+  ParmHeader h;
+  h.n_samples = static_cast<int32_t>(bytes::get32(p, big));
+  h.sample_period = static_cast<int32_t>(bytes::get32(p + 4, big));
+  h.samp_size = static_cast<int16_t>(bytes::get16(p + 8, big));
+  h.kind = bytes::get16(p + 10, big);
+  if (h.samp_size <= 0 || h.samp_size > 5000 || h.n_samples <= 0 || h.sample_period <= 0 ||
+      h.sample_period > 1000000)
+    raise(6313, strf("OpenParmChannel: cannot read HTK Header in File %s (nSamples=%d "
+                     "sampPeriod=%d sampSize=%d%s)",
+                     fname, h.n_samples, h.sample_period, h.samp_size,
+                     big ? "" : ", natural byte order"));
+  return h;
+}
+
 }  // namespace
 
 bool natural_read_order(const Config& cfg) { return order_flag(cfg, "NATURALREADORDER"); }
@@ -50,6 +69,28 @@ uint16_t parm_crc(const unsigned char* data, size_t n_words16, bool big_endian) 
   for (size_t i = 0; i < n_words16; ++i)
     crc = (crc * 65536u + bytes::get16(data + 2 * i, big_endian)) % 36897u;
   return static_cast<uint16_t>(crc);
+}
+
+ParmHeader read_parm_header(const std::string& file, const Config& cfg) {
+  ExtName x = parse_extname(file);
+  std::FILE* f = std::fopen(x.physical.c_str(), "rb");
+  if (!f) raise(6310, "OpenParmChannel: cannot open Parm File " + x.logical);
+  unsigned char buf[12];
+  size_t n = std::fread(buf, 1, sizeof buf, f);
+  std::fclose(f);
+  const bool big = !natural_read_order(cfg) || bytes::host_is_big_endian();
+  return decode_header(buf, n, big, x.logical.c_str());
+}
+
+void check_parm_header(const std::string& file, const Config& cfg, int open_code,
+                       int header_code) {
+  try {
+    read_parm_header(file, cfg);
+  } catch (HtkError& e) {
+    const std::string name = parse_extname(file).logical;
+    if (e.code() == 6310) throw e.wrap(open_code, "IsWave: cannot open File " + name);
+    throw e.wrap(header_code, "IsWave: cannot read HTK Header in File " + name);
+  }
 }
 
 ParmKind target_kind(ParmKind src, const Config& cfg) {
@@ -74,24 +115,10 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   const auto* p = reinterpret_cast<const unsigned char*>(raw.data());
   const bool big = !natural_read_order(cfg) || bytes::host_is_big_endian();
   const char* fname = x.logical.c_str();
-  if (raw.size() < 12)
-    raise(6313, strf("OpenParmChannel: cannot read HTK Header in File %s (%zu bytes)", fname,
-                     raw.size()));
-
   ParmSource src;
   src.name = x.logical;
   ParmHeader& h = src.header;
-  h.n_samples = static_cast<int32_t>(bytes::get32(p, big));
-  h.sample_period = static_cast<int32_t>(bytes::get32(p + 4, big));
-  h.samp_size = static_cast<int16_t>(bytes::get16(p + 8, big));
-  h.kind = bytes::get16(p + 10, big);
-  // HTK's header sanity limits (ReadHTKHeader).
-  if (h.samp_size <= 0 || h.samp_size > 5000 || h.n_samples <= 0 || h.sample_period <= 0 ||
-      h.sample_period > 1000000)
-    raise(6313, strf("OpenParmChannel: cannot read HTK Header in File %s (nSamples=%d "
-                     "sampPeriod=%d sampSize=%d%s)",
-                     fname, h.n_samples, h.sample_period, h.samp_size,
-                     big ? "" : ", natural byte order"));
+  h = decode_header(p, raw.size(), big, fname);
   if (!valid_base_kind(h.kind))
     raise(6313, strf("OpenParmChannel: unknown parameter kind %d in HTK Header of File %s",
                      h.kind, fname));

@@ -59,6 +59,15 @@ bool natural_write_order(const Config& cfg);
 // 6350 CRC error, 6270 unsupported SOURCEFORMAT.
 ParmSource read_parm_source(const std::string& file, const Config& cfg);
 
+// Only the header of `file` (HTK's ReadHTKHeader, as the tools' IsWave
+// check uses it). Throws 6310 (cannot open) or 6313 (bad header).
+ParmHeader read_parm_header(const std::string& file, const Config& cfg);
+// The tools' IsWave check: read_parm_header, with a failure wrapped in the
+// tool's own frame ("IsWave: cannot open File" open_code / "cannot read HTK
+// Header" header_code; HList 1110/1113, HCopy 1011/1013).
+void check_parm_header(const std::string& file, const Config& cfg, int open_code,
+                       int header_code);
+
 // The target kind HParm would use for a source of kind src (with _C/_K):
 // TARGETKIND from cfg, ANON -> source kind, ANON_X -> base of source with X.
 ParmKind target_kind(ParmKind src, const Config& cfg);

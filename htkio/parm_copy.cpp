@@ -1,6 +1,7 @@
 #include "htkio/parm_copy.h"
 
 #include "htkio/error.h"
+#include "htkio/extname.h"
 #include "htkio/strings.h"
 
 namespace ghtk {
@@ -164,7 +165,10 @@ void Copier::load_labels(const std::string& src) {
 }
 
 void Copier::open_source(const std::string& src, bool first) {
-  if (opt_.labels) load_labels(src);
+  // Labels and traces use the logical part of an extended name, as HTK.
+  if (opt_.labels) load_labels(parse_extname(src).logical);
+  if (first && tgt_kind_ == ANON && opt_.source_format.empty())
+    check_parm_header(src, cfg_, 1011, 1013);  // HCopy's IsWave
   ParmSource in = read_parm_source(src, cfg_);
   const bool file_wave = base_kind(in.file_kind) == WAVEFORM;
   const bool wave = first ? (tgt_kind_ == WAVEFORM || (tgt_kind_ == ANON && file_wave))
@@ -238,7 +242,7 @@ void Copier::copy(const std::vector<std::string>& sources, const std::string& ta
     std::vector<std::string> words;
     for (size_t i = 0; i < sources.size(); ++i) {
       if (i) words.push_back("+");
-      words.push_back(sources[i]);
+      words.push_back(parse_extname(sources[i]).logical);
     }
     words.push_back("->");
     words.push_back(target);

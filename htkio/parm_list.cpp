@@ -153,11 +153,12 @@ void list_file(const std::string& file, const ListOptions& opt, const Config& cf
   Config c = cfg;
   if (!opt.format.empty()) c.set("HPARM", "SOURCEFORMAT", opt.format);
   Lister lister(opt, out);
-  ParmSource src = read_parm_source(file, c);
   // HList lists a waveform when the target is WAVEFORM, or unset and the
-  // file holds one.
+  // file holds one; it looks at the header first in the second case.
   ParmKind tgt = ANON;
   if (auto s = c.get_string("HLIST", "TARGETKIND")) tgt = kind_from_string(*s);
+  if (tgt == ANON && opt.format.empty()) check_parm_header(file, c, 1110, 1113);
+  ParmSource src = read_parm_source(file, c);
   const bool file_wave = base_kind(src.file_kind) == WAVEFORM;
   if (tgt == WAVEFORM && !file_wave)
     raise(6251, "ListWavefromFile: sample kind of " + src.name + " is not WAVEFORM");

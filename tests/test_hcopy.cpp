@@ -138,6 +138,7 @@ TEST(HCopy, ErrorsExitNonzeroAndLeaveNoOutput) {
       {"trunc.usr", "+6313"},          {"short.usr", "+6313"},
       {"crc.usr", "+6350"},            {"kind.usr", "+6313"},
       {"missing.usr", "+6310"},        {"'" + ok + "[5'", "+5024"},
+      {"missing.usr", "+1011"},        {"trunc.usr", "+1013"},
       {"-C n.cfg " + ok, "+1019"},     {"-C bad.cfg " + ok, "+6370"},
       {"-s 50000000 " + ok, "+1030"},  {"-s 500000 -e 500000 " + ok, "+1030"},
       {ok + " + short.usr", "+6313"},  {"-O NIST " + ok, "+6270"},

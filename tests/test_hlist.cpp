@@ -94,6 +94,8 @@ TEST(HList, ErrorsExitNonzeroWithMessage) {
     std::string args, code, text;
   } cases[] = {
       {"trunc.usr", "+6313", "trunc.usr"},
+      {"trunc.usr", "+1113", "IsWave: cannot read HTK Header in File trunc.usr"},
+      {"missing.usr", "+1110", "IsWave: cannot open File missing.usr"},
       {"short.usr", "+6313", "has 500 bytes"},
       {"crc.usr", "+6350", "Crc error"},
       {"kind.usr", "+6313", "unknown parameter kind 20"},
