@@ -12,13 +12,21 @@ namespace ghtk {
 namespace {
 
 constexpr int kFracBits = 56;               // fixed point: value * 2^56
-constexpr double kMaxAbs = 1.0e21;          // |value| kept well inside int128
+constexpr double kMaxAbs = 1.0e18;          // |value| of one utterance's statistic
 const char kMagic[8] = {'G', 'H', 'T', 'K', 'A', 'C', 'C', '1'};
 
 __int128 to_fixed(double d) {
   if (!(std::fabs(d) < kMaxAbs))
     raise(7399, strf("AccTotals: statistic %g too large (or not a number) to accumulate", d));
-  return static_cast<__int128>(std::nearbyint(std::ldexp(d, kFracBits)));
+  // d * 2^56 = a * 2^62 + r with a = trunc(d * 2^-6) and r exact in
+  // double; r is truncated to an integer. Plain 64-bit conversions only
+  // (a direct double -> int128 conversion is a slow library call). Any
+  // fixed rounding rule gives exact, order-free sums; the truncation is
+  // below 2^-56.
+  const double x = d * 0x1p-6;
+  const int64_t a = static_cast<int64_t>(x);
+  const double r = (x - static_cast<double>(a)) * 0x1p62;
+  return (static_cast<__int128>(a) << 62) + static_cast<int64_t>(r);
 }
 
 double from_fixed(__int128 v) { return std::ldexp(static_cast<double>(v), -kFracBits); }
@@ -76,7 +84,8 @@ void AccTotals::add(const UttAccum& u) {
   const AccLayout& l = *u.layout_;
   for (int b : u.touched_) {
     const size_t off = l.block_off[b];
-    for (size_t i = 0; i < l.block_len[b]; ++i) val_[off + i] += to_fixed(u.val_[off + i]);
+    for (size_t i = 0; i < l.block_len[b]; ++i)
+      if (u.val_[off + i] != 0.0) val_[off + i] += to_fixed(u.val_[off + i]);
   }
   for (int m : u.example_models_) examples_[m] += 1;
   log_prob_ += to_fixed(u.log_prob);

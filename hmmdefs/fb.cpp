@@ -29,6 +29,57 @@ int min_duration(const FlatTrans& t) {
   return d[N] > N ? -1 : d[N];
 }
 
+// Four partial sums, one per vector lane, in a fixed order: the result is
+// the same bytes with SSE2 or AVX2 (no fused multiply-add is formed in
+// ISO C++ mode), so machines of a cluster agree.
+__attribute__((target_clones("avx2", "default")))
+static double diag_gauss_sum(const double* x, const double* m, const double* iv, int dim) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int k = 0;
+  for (; k + 4 <= dim; k += 4) {
+    const double d0 = x[k] - m[k], d1 = x[k + 1] - m[k + 1];
+    const double d2 = x[k + 2] - m[k + 2], d3 = x[k + 3] - m[k + 3];
+    s0 += d0 * d0 * iv[k];
+    s1 += d1 * d1 * iv[k + 1];
+    s2 += d2 * d2 * iv[k + 2];
+    s3 += d3 * d3 * iv[k + 3];
+  }
+  for (; k < dim; ++k) {
+    const double d = x[k] - m[k];
+    s0 += d * d * iv[k];
+  }
+  return (s0 + s1) + (s2 + s3);
+}
+
+double FlatSet::log_gauss(int g, const double* x) const {
+  const size_t o = static_cast<size_t>(g) * dim;
+  return -0.5 * (gconst[g] + diag_gauss_sum(x, &mean[o], &inv_var[o], dim));
+}
+
+void FlatTrans::index_arcs() {
+  const int N = n;
+  succ.clear(), pred.clear(), all.clear();
+  succ_off.assign(N + 2, 0);
+  pred_off.assign(N + 2, 0);
+  for (int i = 1; i <= N; ++i) {
+    succ_off[i] = static_cast<int>(succ.size());
+    if (i > 1 && i < N)
+      for (int j = 2; j < N; ++j)
+        if (a(i, j) > kLSmall) succ.push_back({i, j, a(i, j)});
+  }
+  succ_off[N + 1] = static_cast<int>(succ.size());
+  for (int j = 1; j <= N; ++j) {
+    pred_off[j] = static_cast<int>(pred.size());
+    if (j > 1 && j < N)
+      for (int i = 2; i < N; ++i)
+        if (a(i, j) > kLSmall) pred.push_back({i, j, a(i, j)});
+  }
+  pred_off[N + 1] = static_cast<int>(pred.size());
+  for (int i = 1; i < N; ++i)
+    for (int j = 2; j <= N; ++j)
+      if (a(i, j) > kLSmall) all.push_back({i, j, a(i, j)});
+}
+
 ForwardBackward::ForwardBackward(const FlatSet& set, PruneSettings prune, UpdateFlags flags)
     : set_(set),
       prune_(prune),
@@ -161,9 +212,11 @@ bool ForwardBackward::backward(double thresh) {
       for (int i = N - 1; i > 1; --i) {
         double x = A.a(i, N) + bN;
         if (have_next) {
-          for (int j = 2; j < N; ++j) {
-            const double a = A.a(i, j), y = bqt1[j - 1];
-            if (a > kLSmall && y > kLSmall) x = log_add(x, a + out(t + 1, q, j) + y);
+          const double* o1 = out_row(t + 1, q);
+          for (int k = A.succ_off[i]; k < A.succ_off[i + 1]; ++k) {
+            const int j = A.succ[k].to;
+            const double y = bqt1[j - 1];
+            if (y > kLSmall) x = log_add(x, A.succ[k].a + o1[j - 1] + y);
           }
         }
         bqt[i - 1] = x;
@@ -347,15 +400,15 @@ void ForwardBackward::forward(UttAccum& acc, Reporter& rep) {
           aq[0] = al(alpha1_, q - 1)[lNq - 1];
           if (q > sq && a1N > kLSmall) aq[0] = log_add(aq[0], al(alpha_, q - 1)[0] + a1N);
         }
+        const double* o = out_row(t, q);
         for (int j = 2; j < Nq; ++j) {
-          double a = A.a(1, j);
+          const double a = A.a(1, j);
           x = (a > kLSmall) ? a + aq[0] : kLZero;
-          for (int i = 2; i < Nq; ++i) {
-            a = A.a(i, j);
-            const double y = laq[i - 1];
-            if (a > kLSmall && y > kLSmall) x = log_add(x, y + a);
+          for (int k = A.pred_off[j]; k < A.pred_off[j + 1]; ++k) {
+            const double y = laq[A.pred[k].from - 1];
+            if (y > kLSmall) x = log_add(x, y + A.pred[k].a);
           }
-          aq[j - 1] = x + out(t, q, j);
+          aq[j - 1] = x + o[j - 1];
         }
         x = kLZero;
         for (int i = 2; i < Nq; ++i) {
@@ -403,10 +456,8 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
       if (set_.max_mix > 1) {
         initx = A.a(1, j) + aqt[0];
         if (t > 1)
-          for (int i = 2; i < N; ++i) {
-            const double a = A.a(i, j);
-            if (a > kLSmall) initx = log_add(initx, aqt1[i - 1] + a);
-          }
+          for (int k = A.pred_off[j]; k < A.pred_off[j + 1]; ++k)
+            initx = log_add(initx, aqt1[A.pred[k].from - 1] + A.pred[k].a);
         initx += bqt[j - 1] - pr;
       }
       const int s = m.states[j - 2];
@@ -428,7 +479,8 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
         const double x = mmix ? initx + mc.log_weight + comp_cache_[st.first_comp + c]
                               : aqt[j - 1] + bqt[j - 1] - pr;
         if (!(-x < prune_.min_frwd)) continue;
-        const double lr = std::exp(x);
+        // One component: the state occupation computed above is exp(x).
+        const double lr = mmix ? std::exp(x) : occt[j];
         ste_sum += lr;
         if (flags_.weights) wacc[1 + c] += lr;
         if (!(flags_.means || flags_.vars)) continue;
@@ -468,25 +520,22 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
     double* tocc = ta;          // occ[i-1], i = 1..N
     double* tran = ta + N;      // tran[(i-1)*N + (j-1)]
     for (int i = 1; i < N; ++i) tocc[i - 1] += occt[i];
-    for (int i = 1; i < N; ++i) {
+    for (const FlatTrans::Arc& arc : A.all) {
+      const int i = arc.from, j = arc.to;
+      const double a = arc.a;
       double* ti = tran + (i - 1) * N;
-      for (int j = 2; j <= N; ++j) {
-        const double a = A.a(i, j);
-        if (a > kLSmall) {
-          double x;
-          bool use = true;
-          if (i == 1 && j < N) x = aqt[0] + a + out(t, q, j) + bqt[j - 1] - pr;
-          else if (i > 1 && j < N) {
-            if (bqt1) x = aqt[i - 1] + a + out(t + 1, q, j) + bqt1[j - 1] - pr;
-            else use = false, x = 0.0;
-          } else if (i > 1 && j == N) x = aqt[i - 1] + a + bqt[N - 1] - pr;
-          else use = false, x = 0.0;
-          if (use && x > kMinEArg) ti[j - 1] += std::exp(x);
-        }
-        if (i == 1 && j == N && a > kLSmall && bq1t) {
-          const double x = aqt[0] + a + bq1t[0] - pr;
-          if (x > kMinEArg) ti[N - 1] += std::exp(x);
-        }
+      double x;
+      bool use = true;
+      if (i == 1 && j < N) x = aqt[0] + a + out(t, q, j) + bqt[j - 1] - pr;
+      else if (i > 1 && j < N) {
+        if (bqt1) x = aqt[i - 1] + a + out(t + 1, q, j) + bqt1[j - 1] - pr;
+        else use = false, x = 0.0;
+      } else if (i > 1) x = aqt[i - 1] + a + bqt[N - 1] - pr;
+      else use = false, x = 0.0;
+      if (use && x > kMinEArg) ti[j - 1] += std::exp(x);
+      if (i == 1 && j == N && bq1t) {  // tee transition
+        const double xt = aqt[0] + a + bq1t[0] - pr;
+        if (xt > kMinEArg) ti[N - 1] += std::exp(xt);
       }
     }
   }

@@ -59,9 +59,11 @@ class ForwardBackward {
     return &beta_buf_[bcol_[t].pos + off_[q] - off_[bcol_[t].lo]];
   }
   bool has_beta(int t, int q) const { return q >= q_lo_[t] && q <= q_hi_[t]; }
-  double out(int t, int q, int j) const {
-    return out_buf_[ocol_[t].pos + off_[q] - off_[ocol_[t].lo] + j - 1];
+  // Output log probabilities of model q's states at t, indexed j-1.
+  const double* out_row(int t, int q) const {
+    return &out_buf_[ocol_[t].pos + off_[q] - off_[ocol_[t].lo]];
   }
+  double out(int t, int q, int j) const { return out_row(t, q)[j - 1]; }
   const FlatModel& model(int q) const { return set_.models[seq_[q]]; }
   const FlatTrans& tr(int q) const { return set_.trans[model(q).trans]; }
 

@@ -47,6 +47,17 @@ struct FlatTrans {
   int min_dur = 0;               // fewest frames needed to pass through
   int acc = 0;                   // accumulator block
   double a(int i, int j) const { return log_a[(i - 1) * n + (j - 1)]; }
+  // The transitions that exist (log_a > kLSmall), so inner loops skip the
+  // zeros; every list is in ascending state order, the order HTK sums in.
+  struct Arc {
+    int from, to;
+    double a;
+  };
+  std::vector<int> succ_off, pred_off;  // per state 1..N: ranges, size N+2
+  std::vector<Arc> succ;  // emitting i -> emitting j, grouped by i
+  std::vector<Arc> pred;  // emitting i -> emitting j, grouped by j
+  std::vector<Arc> all;   // i in 1..N-1, j in 2..N, row-major
+  void index_arcs();
 };
 
 struct FlatModel {
@@ -74,16 +85,7 @@ struct FlatSet {
 
   // Log density of Gaussian g at x (HTK's diagonal-covariance form
   // -0.5 (gConst + sum (x-m)^2/v)).
-  double log_gauss(int g, const double* x) const {
-    const double* m = &mean[static_cast<size_t>(g) * dim];
-    const double* iv = &inv_var[static_cast<size_t>(g) * dim];
-    double sum = 0.0;
-    for (int k = 0; k < dim; ++k) {
-      const double d = x[k] - m[k];
-      sum += d * d * iv[k];
-    }
-    return -0.5 * (gconst[g] + sum);
-  }
+  double log_gauss(int g, const double* x) const;
 };
 
 // HTK's minimum-duration of a transition matrix (HFB SetMinDurs): the

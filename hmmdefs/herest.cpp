@@ -87,6 +87,7 @@ Trainer::Trainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
       fb::FlatTrans ft;
       ft.n = tm.n;
       ft.log_a.assign(tm.logp.begin(), tm.logp.end());
+      ft.index_arcs();
       ft.min_dur = fb::min_duration(ft);
       if (ft.min_dur < 0) {
         rep.warning(7333, "SetMinDurs: Transition matrix with discontinuity");
