@@ -197,3 +197,15 @@ TEST(HCopy, LabelsFollowSegmentsAndConcatenation) {
   EXPECT_NE(r.err.find("ERROR [+6510]"), std::string::npos) << r.err;
   EXPECT_FALSE(exists(d / "o3.usr"));
 }
+
+TEST(HCopy, DemoRecipeRuns) {
+  std::string bin = tool("HCopy");
+  bin.resize(bin.rfind('/'));
+  for (const char* golden_dir : {"", "GHTK_GOLDEN=/nonexistent "}) {
+    auto r = run(std::string(golden_dir) + "GHTK_BIN=" + bin + " " +
+                 ghtk::test::source("recipes/demo.sh"));
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("Sample Kind:   USER_D_A_K"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("identical to the source"), std::string::npos) << r.out;
+  }
+}
