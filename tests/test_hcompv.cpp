@@ -70,22 +70,6 @@ TEST(HCompVInitCorpus, MatchesHtkOnOtherDimensionSegmentsAndTiedMacros) {
                      "hmm0s/tmacros"});
 }
 
-namespace {
-
-// Runs a failing HCompV command and checks the error and that no model or
-// floor file appeared.
-void expect_failure(const std::string& cmd, const std::string& message) {
-  TempDir d;
-  copy_tree(init_data("input"), d.path());
-  std::filesystem::create_directory(d / "out");
-  const RunResult r = run_line(cmd, d.path());
-  EXPECT_NE(r.status, 0) << cmd;
-  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
-  EXPECT_TRUE(std::filesystem::is_empty(d / "out")) << cmd;
-}
-
-}  // namespace
-
 TEST(HCompVErrors, DimensionMismatch) {
   TempDir d;
   copy_tree(init_data("input"), d.path());
@@ -110,21 +94,12 @@ TEST(HCompVErrors, DimensionMismatch) {
   EXPECT_TRUE(std::filesystem::is_empty(d / "out"));
 }
 
-TEST(HCompVErrors, LabelWithNoSegments) {
-  expect_failure("HCompV -C config -f 0.01 -l ZZZ -I ref.mlf -M out -S train.scp proto/erg3",
-                 "ERROR [+2021]  CalcCovs: Only 0 speech frames accumulated");
-}
-
-TEST(HCompVErrors, MissingDataFile) {
-  expect_failure("HCompV -C config -f 0.01 -M out proto/erg3 data/f01.usr data/none.usr",
-                 "ERROR [+2050]  LoadFile: Config parameters invalid");
-}
-
-TEST(HCompVErrors, MissingPrototype) {
-  expect_failure("HCompV -C config -M out proto/none data/f01.usr", "ERROR [+");
-}
-
-TEST(HCompVErrors, NoDataFiles) {
-  expect_failure("HCompV -C config -M out proto/erg3",
-                 "ERROR [+2019]  HCompV: Training data file name expected");
+TEST(HCompVErrors, SegmentsDataAndModel) {
+  expect_tool_failure("HCompV -C config -f 0.01 -l ZZZ -I ref.mlf -M err -S train.scp proto/erg3",
+                      "ERROR [+2021]  CalcCovs: Only 0 speech frames accumulated");
+  expect_tool_failure("HCompV -C config -f 0.01 -M err proto/erg3 data/f01.usr data/none.usr",
+                      "ERROR [+2050]  LoadFile: Config parameters invalid");
+  expect_tool_failure("HCompV -C config -M err proto/none data/f01.usr", "ERROR [+");
+  expect_tool_failure("HCompV -C config -M err proto/erg3",
+                      "ERROR [+2019]  HCompV: Training data file name expected");
 }

@@ -105,41 +105,15 @@ TEST(HInitErrors, KindMismatch) {
   EXPECT_TRUE(std::filesystem::is_empty(d / "err"));
 }
 
-TEST(HInitErrors, MissingLabelFile) {
-  TempDir d;
-  const RunResult r =
-      run_failing("HInit -C config -L nolabs -l B -M err -S train.scp proto/erg3", d);
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("ERROR [+6510]  LOpen: Unable to open label file nolabs/f01.lab"),
-            std::string::npos)
-      << r.err;
-  EXPECT_TRUE(std::filesystem::is_empty(d / "err"));
-}
-
-TEST(HInitErrors, NoSegmentsForLabel) {
-  TempDir d;
-  const RunResult r =
-      run_failing("HInit -C config -I ref.mlf -l ZZZ -M err -S train.scp proto/erg3", d);
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("ERROR [+2121]  HInit: Too Few Observation Sequences [0]"),
-            std::string::npos)
-      << r.err;
-}
-
-TEST(HInitErrors, MissingDataFile) {
-  TempDir d;
-  const RunResult r = run_failing(
-      "HInit -C config -I ref.mlf -l B -M err proto/erg3 data/f01.usr data/none.usr", d);
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("ERROR [+2150]  LoadFile: Config parameters invalid"), std::string::npos)
-      << r.err;
-  EXPECT_TRUE(std::filesystem::is_empty(d / "err"));
-}
-
-TEST(HInitErrors, BadUpdateFlag) {
-  TempDir d;
-  const RunResult r = run_failing("HInit -C config -u mq -M err proto/erg3 data/f01.usr", d);
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("ERROR [+2120]  SetuFlags: Unknown update flag q"), std::string::npos)
-      << r.err;
+TEST(HInitErrors, LabelsDataAndOptions) {
+  expect_tool_failure("HInit -C config -L nolabs -l B -M err -S train.scp proto/erg3",
+                      "ERROR [+6510]  LOpen: Unable to open label file nolabs/f01.lab");
+  expect_tool_failure("HInit -C config -I ref.mlf -l ZZZ -M err -S train.scp proto/erg3",
+                      "ERROR [+2121]  HInit: Too Few Observation Sequences [0]");
+  expect_tool_failure("HInit -C config -I ref.mlf -l B -M err proto/erg3 data/f01.usr data/none.usr",
+                      "ERROR [+2150]  LoadFile: Config parameters invalid");
+  expect_tool_failure("HInit -C config -u mq -M err proto/erg3 data/f01.usr",
+                      "ERROR [+2120]  SetuFlags: Unknown update flag q");
+  expect_tool_failure("HInit -C config -M err proto/erg3",
+                      "ERROR [+2119]  HInit: training data file name expected");
 }

@@ -87,4 +87,18 @@ inline std::string golden_log(const std::string& name) {
   return log.substr(log.find('\n') + 1);
 }
 
+// Runs a command that must fail in a copy of the init corpus (with HTK's
+// HInit outputs as hmm1/): nonzero exit, `message` on stderr, nothing
+// written into err/.
+inline void expect_tool_failure(const std::string& cmd, const std::string& message) {
+  TempDir d;
+  copy_tree(init_data("input"), d.path());
+  copy_tree(init_data("htk/hmm1"), d / "hmm1");
+  std::filesystem::create_directory(d / "err");
+  const RunResult r = run_line(cmd, d.path());
+  EXPECT_NE(r.status, 0) << cmd;
+  EXPECT_NE(r.err.find(message), std::string::npos) << cmd << "\n" << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(d / "err")) << cmd;
+}
+
 }  // namespace ghtk::test

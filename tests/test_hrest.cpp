@@ -79,19 +79,12 @@ TEST(HRestErrors, DimensionMismatch) {
   EXPECT_TRUE(std::filesystem::is_empty(d / "err"));
 }
 
-TEST(HRestErrors, NoUsableSegment) {
-  TempDir d;
-  const RunResult r = run_failing("HRest -C config -I ref.mlf -l ZZZ -M err -S train.scp hmm1/B", d);
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("ERROR [+2221]  HRest: Too Few Training Examples [0]"), std::string::npos)
-      << r.err;
-  EXPECT_TRUE(std::filesystem::is_empty(d / "err"));
-}
-
-TEST(HRestErrors, MissingModel) {
-  TempDir d;
-  const RunResult r = run_failing("HRest -C config -M err hmm1/none data/f01.usr", d);
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("FATAL ERROR - Terminating program HRest"), std::string::npos) << r.err;
-  EXPECT_TRUE(std::filesystem::is_empty(d / "err"));
+TEST(HRestErrors, SegmentsModelAndOptions) {
+  expect_tool_failure("HRest -C config -I ref.mlf -l ZZZ -M err -S train.scp hmm1/B",
+                      "ERROR [+2221]  HRest: Too Few Training Examples [0]");
+  expect_tool_failure("HRest -C config -M err hmm1/none data/f01.usr",
+                      "FATAL ERROR - Terminating program HRest");
+  expect_tool_failure("HRest -C config -u tz -M err hmm1/B data/f01.usr",
+                      "ERROR [+2220]  SetuFlags: Unknown update flag z");
+  expect_tool_failure("HRest -C config -i 0 -M err hmm1/B data/f01.usr", "ERROR [+");
 }
