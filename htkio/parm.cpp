@@ -215,6 +215,7 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
 Observations read_observations(const std::string& file, const Config& cfg) {
   ParmSource src = read_parm_source(file, cfg);
   ParmKind tgt = target_kind(src.file_kind, cfg);
+  if (tgt == src.obs.kind) return std::move(src.obs);  // nothing to convert: no copy
   return convert_observations(src.obs, tgt, cfg, src.name);
 }
 

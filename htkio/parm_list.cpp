@@ -13,7 +13,6 @@ namespace {
 
 struct Heading {
   std::string title;  // "Source: name" or "Target"
-  bool source = true;
   std::string format = "HTK";
   ParmKind kind = 0;
   int64_t period = 0;
@@ -109,7 +108,6 @@ class Lister {
     if (opt_.target_header) {
       Heading h;
       h.title = "Target";
-      h.source = false;
       h.kind = tgt;
       h.comps = vec_size;
       h.samp_size = vec_size * 4 / (base_kind(tgt) == DISCRETE ? 2 : 1);
