@@ -1,7 +1,6 @@
 // HResults: recognition statistics of recognised label files against
 // reference transcriptions, as HTK 3.4.1's HResults.
 #include <climits>
-#include <ctime>
 
 #include "htkio/cmdline.h"
 #include "htkio/error.h"
@@ -26,13 +25,6 @@ double checked_flt(const OptionValue& o, double lo, double hi) {
   if (v < lo || v > hi)
     raise(5022, strf("GetChkedFlt: Float arg out of range in %c option", o.letter));
   return v;
-}
-
-std::string now_ctime() {
-  std::time_t t = std::time(nullptr);
-  std::string s = std::ctime(&t);
-  if (!s.empty() && s.back() == '\n') s.pop_back();
-  return s;
 }
 
 }  // namespace
@@ -134,7 +126,6 @@ int main(int argc, char** argv) {
       rep.warning(3319, "HResults: Trying to use rec options in word spotting mode");
     const auto& pos = a.positional();
     if (pos.empty()) raise(3319, "HResults: Label Id List File expected");
-    o.date = now_ctime();
     ResultsScorer scorer(o, read_label_list(pos[0]), rep);
     scorer.set_ref_id(ref_id.empty() ? lab_dir : ref_id);
     long count = 0;

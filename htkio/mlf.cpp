@@ -1,7 +1,9 @@
 // Master label files: loading the pattern table, finding a label file's
 // entry the way HTK's HLabel searches (immediate entries, "->" and "=>"
 // subdirectories, then the file itself), and writing output MLFs.
+#include <algorithm>
 #include <atomic>
+#include <unordered_map>
 
 #include "htkio/error.h"
 #include "htkio/files.h"
@@ -109,6 +111,8 @@ struct LabelStore::Impl {
   // HTK checks the entry after the last immediate hit before searching
   // from the top, which decides between duplicate patterns.
   mutable std::atomic<size_t> cursor{SIZE_MAX};
+  std::vector<size_t> general;
+  std::unordered_map<std::string, std::vector<size_t>> fixed, any_path;
 
   bool matches(const Entry& e, const std::string& name, const std::string& last) const {
     switch (e.pat_type) {
@@ -131,6 +135,30 @@ struct LabelStore::Impl {
       std::string tryspec = join_path(e.subdir, tail);
       if (file_exists(tryspec)) return tryspec;
       if (e.type != EntryType::Full || path.empty()) return "";
+    }
+  }
+
+  // Entries that may match, in file order: fixed and "*/" patterns looked
+  // up by name, general patterns all (they are tried one by one anyway).
+  std::vector<size_t> candidates(const std::string& name, const std::string& last) const {
+    std::vector<size_t> out = general;
+    auto add = [&](const std::unordered_map<std::string, std::vector<size_t>>& m,
+                   const std::string& key) {
+      auto it = m.find(key);
+      if (it != m.end()) out.insert(out.end(), it->second.begin(), it->second.end());
+    };
+    add(fixed, name);
+    add(any_path, last);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  void index(size_t i) {
+    const Entry& e = entries[i];
+    switch (e.pat_type) {
+      case PatType::General: general.push_back(i); break;
+      case PatType::Fixed: fixed[e.pattern].push_back(i); break;
+      case PatType::AnyPath: any_path[e.pattern].push_back(i); break;
     }
   }
 
@@ -157,7 +185,7 @@ struct LabelStore::Impl {
       if (try_entry(q)) return true;
       cursor = SIZE_MAX;
     }
-    for (size_t i = 0; i < entries.size(); ++i)
+    for (size_t i : candidates(name, last))
       if (try_entry(i)) return true;
     entry = SIZE_MAX;
     file = name;
@@ -220,7 +248,10 @@ void LabelStore::add_mlf(const std::string& path) {
   }
   impl_->paths.push_back(path);
   impl_->texts.push_back(std::move(text));
-  for (Entry& e : added) impl_->entries.push_back(std::move(e));
+  for (Entry& e : added) {
+    impl_->entries.push_back(std::move(e));
+    impl_->index(impl_->entries.size() - 1);
+  }
 }
 
 void LabelStore::set_label_dir(const std::string& dir) { impl_->label_dir = dir; }

@@ -35,7 +35,7 @@ struct HResultsOptions {
   std::string null_name = "???";      // -z
   int max_word_len = 5;               // MAXWORDLEN: confusion matrix header rows
   int ref_level = 0, test_level = 0;  // REFLEVEL, TESTLEVEL
-  std::string date;                   // the header's date, as ctime() writes it
+  std::string date;  // the header's date as ctime() writes it; "" = when it is printed
 };
 
 // Reads HResults' label list: the first word of each non-blank line.

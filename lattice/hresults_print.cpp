@@ -1,6 +1,8 @@
 // HResults report layout: banners, headers, per-file, per-speaker and
 // global lines (HTK and NIST styles), aligned transcriptions and the
 // confusion matrix, with HTK's single-precision percentages.
+#include <ctime>
+
 #include "htkio/strings.h"
 #include "lattice/hresults.h"
 
@@ -52,6 +54,11 @@ void ResultsScorer::print_bar(int width, char c, const std::string& title) {
 }
 
 void ResultsScorer::print_header() {
+  if (opt_.date.empty()) {  // HTK dates the report when it prints the header
+    std::time_t now = std::time(nullptr);
+    opt_.date = std::ctime(&now);
+    if (!opt_.date.empty() && opt_.date.back() == '\n') opt_.date.pop_back();
+  }
   if (opt_.nist_format) {
     std::string s = kMargin + nbar(61, '-', ',', '.');
     s += std::string(kMargin) + "| HTK Results Analysis at " + opt_.date +
