@@ -13,36 +13,25 @@
 namespace ghtk {
 namespace {
 
-// Counts in HTK's single precision: the means and variances accumulate
-// deviations from the current mean, the weights and transitions frame
-// counts.
-struct VecAcc {
-  std::vector<float> sum;
-  float occ = 0.0f;
-};
-struct TransAcc {
-  std::vector<float> tran, occ;  // N x N, N
-};
-
 class HInitEstimator {
  public:
   HInitEstimator(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HInitOptions& o,
                  Reporter& rep)
       : hs_(hs), hmm_(hmm), segs_(segs), o_(o), rep_(rep), N_(hmm.num_states),
         swidth_(hs.opts.swidth), offsets_(stream_offsets(swidth_)),
-        floors_(variance_floors(hs, o.min_var)), var_uses_(variance_uses(hs)) {}
+        floors_(variance_floors(hs, o.min_var)), var_uses_(variance_uses(hs)),
+        acc_(hmm, swidth_) {}
 
   void run() {
     if (rep_.tracing(1)) rep_.print("Starting Estimation Process\n");
     if (o_.uniform) uniform_segmentation();
-    attach();
     ViterbiAligner aligner(hmm_, swidth_);
     Alignment al;
     float total = float(LZERO);
     bool converged = false;
     int iter = 1;
     for (; !converged && iter <= o_.max_iter; ++iter) {
-      zero();
+      acc_.zero();
       float p = 0.0f;
       for (int i = 0; i < segs_.count(); ++i) {
         aligner.align(segs_, i, al);
@@ -109,34 +98,6 @@ class HInitEstimator {
           if (me.weight > MINMIX) fix_diag_gconst(*me.pdf);
   }
 
-  void attach() {
-    for (int j = 1; j + 1 < N_; ++j)
-      for (int s = 0; s < int(swidth_.size()); ++s) {
-        StreamElem& se = stream(j, s);
-        wt_[&se].sum.assign(se.num_mix(), 0.0f);
-        for (MixtureElem& me : se.mix) {
-          mu_[me.pdf->mean.get()].sum.assign(swidth_[s], 0.0f);
-          va_[me.pdf->var.get()].sum.assign(swidth_[s], 0.0f);
-        }
-      }
-    tr_.tran.assign(size_t(N_) * N_, 0.0f);
-    tr_.occ.assign(N_, 0.0f);
-  }
-
-  void zero() {
-    auto clear = [](auto& accs) {
-      for (auto& kv : accs) {
-        std::fill(kv.second.sum.begin(), kv.second.sum.end(), 0.0f);
-        kv.second.occ = 0.0f;
-      }
-    };
-    clear(wt_);
-    clear(mu_);
-    clear(va_);
-    std::fill(tr_.tran.begin(), tr_.tran.end(), 0.0f);
-    std::fill(tr_.occ.begin(), tr_.occ.end(), 0.0f);
-  }
-
   void count(int seg, const Alignment& al) {
     const int T = segs_.length(seg);
     int last = 0;  // the entry state precedes the first frame
@@ -147,13 +108,13 @@ class HInitEstimator {
           StreamElem& se = stream(j, s);
           const int m = al.mix[s][t];
           if (se.num_mix() > 1 && (o_.update & UpMixes)) {
-            VecAcc& wa = wt_[&se];
+            VecAcc& wa = acc_.weights(se);
             wa.occ += 1.0f;
             wa.sum[m] += 1.0f;
           }
           const MixPdf& mp = *se.mix[m].pdf;
-          VecAcc& ma = mu_[mp.mean.get()];
-          VecAcc& va = va_[mp.var.get()];
+          VecAcc& ma = acc_.mean(*mp.mean);
+          VecAcc& va = acc_.var(*mp.var);
           ma.occ += 1.0f;
           va.occ += 1.0f;
           const float* v = segs_.frame(seg, t) + offsets_[s];
@@ -165,12 +126,12 @@ class HInitEstimator {
           }
         }
       if (o_.update & UpTrans) {
-        tr_.occ[last] += 1.0f;
-        tr_.tran[size_t(last) * N_ + j] += 1.0f;
+        acc_.occ[last] += 1.0f;
+        acc_.tran[size_t(last) * N_ + j] += 1.0f;
         last = j;
         if (t == T - 1) {
-          tr_.occ[j] += 1.0f;
-          tr_.tran[size_t(j) * N_ + N_ - 1] += 1.0f;
+          acc_.occ[j] += 1.0f;
+          acc_.tran[size_t(j) * N_ + N_ - 1] += 1.0f;
         }
       }
     }
@@ -188,7 +149,7 @@ class HInitEstimator {
         for (int m = 0; m < se.num_mix(); ++m) {
           MixPdf& mp = *se.mix[m].pdf;
           if (!done[mp.mean.get()]) {
-            VecAcc& ma = mu_[mp.mean.get()];
+            VecAcc& ma = acc_.mean(*mp.mean);
             update_mean(j, s, m, ma, mp.mean->v);
             last_mean = &ma;
             done[mp.mean.get()] = true;
@@ -199,11 +160,12 @@ class HInitEstimator {
           }
         }
       }
-    if (o_.update & UpTrans) update_trans();
+    if (o_.update & UpTrans)
+      set_transitions(*hmm_.trans, acc_, 2127, "UpTrans: zero occ in state %d", 2190);
   }
 
   void update_weights(int j, int s, StreamElem& se) {
-    const VecAcc& wa = wt_[&se];
+    const VecAcc& wa = acc_.weights(se);
     if (wa.occ == 0.0f) raise(2127, strf("UpWeights: zero occ i=%d/s=%d", j + 1, s + 1));
     float sum = 0.0f;
     for (int m = 0; m < se.num_mix(); ++m) {
@@ -225,7 +187,7 @@ class HInitEstimator {
   }
 
   void update_var(int j, int s, int m, MixPdf& mp, const std::vector<float>& old_mean) {
-    const VecAcc& va = va_[mp.var.get()];
+    const VecAcc& va = acc_.var(*mp.var);
     if (va.occ == 0.0f)
       raise(2127, strf("UpVars: zero occ i=%d/s=%d/m=%d", j + 1, s + 1, m + 1));
     const bool shared = var_uses_[mp.var.get()] > 1;
@@ -240,26 +202,6 @@ class HInitEstimator {
     fix_diag_gconst(mp);
   }
 
-  void update_trans() {
-    TransMat& tr = *hmm_.trans;
-    for (int i = 0; i + 1 < N_; ++i) {
-      const float occ = tr_.occ[i];
-      if (occ == 0.0f) raise(2127, strf("UpTrans: zero occ in state %d", i + 1));
-      float* row = &tr.logp[size_t(i) * N_];
-      row[0] = float(LZERO);
-      float sum = 0.0f;
-      for (int k = 1; k < N_; ++k) {
-        row[k] = tr_.tran[size_t(i) * N_ + k] / occ;
-        sum += row[k];
-      }
-      if (std::fabs(sum - 1.0) > 0.001) raise(2190, strf("UpTrans: row %d, sum=%f", i + 1, sum));
-      for (int k = 1; k < N_; ++k) {
-        const float x = row[k] / sum;
-        row[k] = x < MINLARG ? float(LZERO) : float(std::log(double(x)));
-      }
-    }
-  }
-
   HmmSet& hs_;
   HmmDef& hmm_;
   const SegmentStore& segs_;
@@ -269,9 +211,7 @@ class HInitEstimator {
   std::vector<int> swidth_, offsets_;
   std::vector<std::vector<float>> floors_;
   std::unordered_map<const ParamVec*, int> var_uses_;
-  std::unordered_map<const StreamElem*, VecAcc> wt_;
-  std::unordered_map<const ParamVec*, VecAcc> mu_, va_;
-  TransAcc tr_;
+  ModelAccs acc_;
 };
 
 std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HInitJob& job) {

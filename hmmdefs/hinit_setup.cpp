@@ -1,5 +1,7 @@
 #include "hmmdefs/hinit_setup.h"
 
+#include <algorithm>
+#include <cmath>
 #include <unordered_set>
 
 #include "hmmdefs/hinit_outp.h"
@@ -74,6 +76,57 @@ std::string hmm_profile(const HmmSet& hs, const HmmDef& hmm) {
   out += strf(" Parm Kind:  %s\n", kind_to_string(hs.opts.parm_kind).c_str());
   out += strf(" Number of owners = %d\n", hmm.nuse > 0 ? hmm.nuse : 1);
   return out;
+}
+
+ModelAccs::ModelAccs(HmmDef& hmm, const std::vector<int>& swidth) {
+  const int N = hmm.num_states;
+  for (int j = 1; j + 1 < N; ++j)
+    for (size_t s = 0; s < swidth.size(); ++s) {
+      StreamElem& se = hmm.state(j).streams[s];
+      wt_[&se].sum.assign(se.num_mix(), 0.0f);
+      for (MixtureElem& me : se.mix) {
+        mu_[me.pdf->mean.get()].sum.assign(swidth[s], 0.0f);
+        va_[me.pdf->var.get()].sum.assign(swidth[s], 0.0f);
+      }
+    }
+  tran.assign(size_t(N) * N, 0.0f);
+  occ.assign(N, 0.0f);
+}
+
+void ModelAccs::zero() {
+  auto clear = [](auto& accs) {
+    for (auto& kv : accs) {
+      std::fill(kv.second.sum.begin(), kv.second.sum.end(), 0.0f);
+      kv.second.occ = 0.0f;
+    }
+  };
+  clear(wt_);
+  clear(mu_);
+  clear(va_);
+  std::fill(tran.begin(), tran.end(), 0.0f);
+  std::fill(occ.begin(), occ.end(), 0.0f);
+}
+
+void set_transitions(TransMat& tr, const ModelAccs& acc, int zero_code, const char* zero_fmt,
+                     int sum_code) {
+  const int N = tr.n;
+  for (int i = 0; i + 1 < N; ++i) {
+    float* row = &tr.logp[size_t(i) * N];
+    row[0] = float(LZERO);
+    const float occ = acc.occ[i];
+    if (occ == 0.0f) raise(zero_code, strf(zero_fmt, i + 1));
+    float sum = 0.0f;
+    for (int k = 1; k < N; ++k) {
+      row[k] = acc.tran[size_t(i) * N + k] / occ;
+      sum += row[k];
+    }
+    if (sum_code && std::fabs(sum - 1.0) > 0.001)
+      raise(sum_code, strf("UpTrans: row %d, sum=%f", i + 1, sum));
+    for (int k = 1; k < N; ++k) {
+      const float x = row[k] / sum;
+      row[k] = x < MINLARG ? float(LZERO) : float(std::log(double(x)));
+    }
+  }
 }
 
 void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name) {

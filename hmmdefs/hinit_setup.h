@@ -64,6 +64,37 @@ std::unordered_map<const ParamVec*, int> variance_uses(const HmmSet& hs);
 // HTK's PrintHMMProfile block (" States   :   2  3 ... (width)" ...).
 std::string hmm_profile(const HmmSet& hs, const HmmDef& hmm);
 
+// Statistics of one parameter vector (or of a stream's mixture weights)
+// in HTK's single precision: per-component sums and the occupation.
+struct VecAcc {
+  std::vector<float> sum;
+  float occ = 0.0f;
+};
+
+// The statistics of one model, one accumulator per distinct object: a
+// tied mean, variance or state gathers the counts of all its users.
+class ModelAccs {
+ public:
+  ModelAccs(HmmDef& hmm, const std::vector<int>& swidth);
+  void zero();
+  VecAcc& weights(const StreamElem& se) { return wt_[&se]; }
+  VecAcc& mean(const ParamVec& v) { return mu_[&v]; }
+  VecAcc& var(const ParamVec& v) { return va_[&v]; }
+  std::vector<float> tran, occ;  // transition counts N x N, state occupations N
+
+ private:
+  std::unordered_map<const StreamElem*, VecAcc> wt_;
+  std::unordered_map<const ParamVec*, VecAcc> mu_, va_;
+};
+
+// Sets the transitions of rows 0..N-2 from counts: p(i,j) = tran(i,j) /
+// occ(i), renormalised, stored as logs (LZERO below MINLARG). A row with
+// zero occupation raises zero_code with zero_fmt (one %d: the HTK state
+// number); with sum_code != 0 a row whose ratios do not sum to 1 within
+// 0.001 raises it (HInit's check).
+void set_transitions(TransMat& tr, const ModelAccs& acc, int zero_code, const char* zero_fmt,
+                     int sum_code);
+
 // HInit/HCompV -o: the model (and its logical name) takes a new name,
 // which also names its output file.
 void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name);

@@ -13,18 +13,14 @@
 namespace ghtk {
 namespace {
 
-struct VecAcc {
-  std::vector<float> sum;
-  float occ = 0.0f;
-};
-
 class HRestEstimator {
  public:
   HRestEstimator(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HRestOptions& o,
                  Reporter& rep)
       : hs_(hs), hmm_(hmm), segs_(segs), o_(o), rep_(rep), N_(hmm.num_states),
         S_(hs.opts.num_streams()), swidth_(hs.opts.swidth), offsets_(stream_offsets(swidth_)),
-        floors_(variance_floors(hs, o.min_var)), var_uses_(variance_uses(hs)) {
+        floors_(variance_floors(hs, o.min_var)), var_uses_(variance_uses(hs)),
+        acc_(hmm, swidth_) {
     for (int j = 1; j + 1 < N_; ++j)
       for (const StreamElem& se : hmm_.state(j).streams) max_mix_ = std::max(max_mix_, se.num_mix());
     const int T = segs.max_length();
@@ -35,7 +31,6 @@ class HRestEstimator {
     if (S_ > 1) strp_.resize(size_t(N_) * T * S_);
     occr_.resize(N_);
     zot_.resize(hs.opts.vec_size);
-    attach();
   }
 
   void run() {
@@ -43,7 +38,7 @@ class HRestEstimator {
     bool converged = false;
     int iter = 0;
     do {
-      zero();
+      acc_.zero();
       float new_p = 0.0f;
       ++iter;
       int used = 0;
@@ -179,34 +174,6 @@ class HRestEstimator {
     return x;
   }
 
-  void attach() {
-    for (int j = 1; j + 1 < N_; ++j)
-      for (int s = 0; s < S_; ++s) {
-        StreamElem& se = hmm_.state(j).streams[s];
-        wt_[&se].sum.assign(se.num_mix(), 0.0f);
-        for (MixtureElem& me : se.mix) {
-          mu_[me.pdf->mean.get()].sum.assign(swidth_[s], 0.0f);
-          va_[me.pdf->var.get()].sum.assign(swidth_[s], 0.0f);
-        }
-      }
-    tran_.assign(size_t(N_) * N_, 0.0f);
-    tocc_.assign(N_, 0.0f);
-  }
-
-  void zero() {
-    auto clear = [](auto& accs) {
-      for (auto& kv : accs) {
-        std::fill(kv.second.sum.begin(), kv.second.sum.end(), 0.0f);
-        kv.second.occ = 0.0f;
-      }
-    };
-    clear(wt_);
-    clear(mu_);
-    clear(va_);
-    std::fill(tran_.begin(), tran_.end(), 0.0f);
-    std::fill(tocc_.begin(), tocc_.end(), 0.0f);
-  }
-
   void accumulate(int seg, double pr) {
     // State occupations of the segment.
     occr_[0] = 1.0f;
@@ -223,8 +190,9 @@ class HRestEstimator {
   }
 
   void count_transitions(double pr) {
-    float* tran = tran_.data();
-    for (int i = 1; i + 1 < N_; ++i) tocc_[i] += occr_[i];
+    float* tran = acc_.tran.data();
+    std::vector<float>& tocc = acc_.occ;
+    for (int i = 1; i + 1 < N_; ++i) tocc[i] += occr_[i];
     for (int j = 1; j + 1 < N_; ++j) {
       const double aj = a(0, j);
       if (aj > LSMALL) {
@@ -232,7 +200,7 @@ class HRestEstimator {
         if (x > MINEARG) {
           const double y = std::exp(x);
           tran[j] = float(tran[j] + y);
-          tocc_[0] = float(tocc_[0] + y);
+          tocc[0] = float(tocc[0] + y);
         }
       }
     }
@@ -257,15 +225,15 @@ class HRestEstimator {
 
   void count_stream(int seg, int j, int s, double pr) {
     StreamElem& se = hmm_.state(j).streams[s];
-    VecAcc& wa = wt_[&se];
+    VecAcc& wa = acc_.weights(se);
     const int nmix = se.num_mix();
     const int width = swidth_[s];
     for (int m = 0; m < nmix; ++m) {
       const MixtureElem& me = se.mix[m];
       if (me.weight <= MINMIX) continue;
       const MixPdf& mp = *me.pdf;
-      VecAcc& ma = mu_[mp.mean.get()];
-      VecAcc& va = va_[mp.var.get()];
+      VecAcc& ma = acc_.mean(*mp.mean);
+      VecAcc& va = acc_.var(*mp.var);
       const float w = float(std::log(double(me.weight)));
       const float* mean = mp.mean->v.data();
       for (int t = 0; t < T_; ++t) {
@@ -311,38 +279,19 @@ class HRestEstimator {
 
   void update() {
     old_means_.clear();
-    if (o_.update & UpTrans) update_trans();
+    if (o_.update & UpTrans)
+      set_transitions(*hmm_.trans, acc_, 2222, "RestTransP: Zero state %d occupation count", 0);
     if (o_.update & (UpMeans | UpVars | UpMixes))
       for (int j = 1; j + 1 < N_; ++j)
         for (int s = 0; s < S_; ++s) update_stream(j, s);
     if (o_.update & UpVars) fix_all_diag_gconsts(hs_);
   }
 
-  void update_trans() {
-    TransMat& tr = *hmm_.trans;
-    for (int i = 0; i + 1 < N_; ++i) {
-      float* row = &tr.logp[size_t(i) * N_];
-      row[0] = float(LZERO);
-      const float occ = tocc_[i];
-      if (occ == 0.0f)
-        raise(2222, strf("RestTransP: Zero state %d occupation count", i + 1));
-      float sum = 0.0f;
-      for (int k = 1; k < N_; ++k) {
-        row[k] = tran_[size_t(i) * N_ + k] / occ;
-        sum += row[k];
-      }
-      for (int k = 1; k < N_; ++k) {
-        const float x = row[k] / sum;
-        row[k] = x < MINLARG ? float(LZERO) : float(std::log(double(x)));
-      }
-    }
-  }
-
   void update_stream(int j, int s) {
     StreamElem& se = hmm_.state(j).streams[s];
     const int nmix = se.num_mix();
     if (o_.update & UpMixes) {
-      const VecAcc& wa = wt_[&se];
+      const VecAcc& wa = acc_.weights(se);
       if (wa.occ == 0.0f) raise(2222, "RestMixWeights: Zero weight occupation count");
       for (int m = 0; m < nmix; ++m) {
         const float x = wa.sum[m] / wa.occ;
@@ -361,7 +310,7 @@ class HRestEstimator {
       if (old == old_means_.end()) {
         old = old_means_.emplace(mp.mean.get(), mean).first;
         if (o_.update & UpMeans) {
-          VecAcc& ma = mu_[mp.mean.get()];
+          VecAcc& ma = acc_.mean(*mp.mean);
           if (ma.occ == 0.0f) raise(2222, "RestMean: Zero mean occupation count");
           for (size_t k = 0; k < mean.size(); ++k) mean[k] = mean[k] + ma.sum[k] / ma.occ;
         }
@@ -378,7 +327,7 @@ class HRestEstimator {
   // False when a variance falls below VDEFUNCT (HTK leaves the components
   // before it updated).
   bool update_var(MixPdf& mp, int s, const std::vector<float>& old_mean) {
-    const VecAcc& va = va_[mp.var.get()];
+    const VecAcc& va = acc_.var(*mp.var);
     if (va.occ == 0.0f) raise(2222, "RestCoVar: Zero variance occupation count");
     const bool shared = var_uses_[mp.var.get()] > 1;
     const std::vector<float>& mean = mp.mean->v;
@@ -424,10 +373,8 @@ class HRestEstimator {
   int T_ = 0;
   std::vector<double> alpha_, beta_;
   std::vector<float> outp_, mixp_, strp_, occr_, zot_;
-  std::unordered_map<const StreamElem*, VecAcc> wt_;
-  std::unordered_map<const ParamVec*, VecAcc> mu_, va_;
+  ModelAccs acc_;
   std::unordered_map<const ParamVec*, std::vector<float>> old_means_;
-  std::vector<float> tran_, tocc_;
 };
 
 std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HRestJob& job,
