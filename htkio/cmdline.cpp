@@ -283,6 +283,9 @@ std::string usage_text(const ToolSpec& spec) {
     for (auto* o : std_opts)
       if (o->letter == l) line(o->letter, o->metavar, o->help, o->dflt);
   }
+  // A tool's own upper-case options that are not HTK standard ones.
+  for (auto* o : std_opts)
+    if (order.find(o->letter) == std::string::npos) line(o->letter, o->metavar, o->help, o->dflt);
   out += spec.usage_notes;
   out += "\n";
   return out;

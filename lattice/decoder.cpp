@@ -17,6 +17,7 @@ float log_pron_prob(const Pronunciation* p) {
 
 Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderOptions& opt)
     : net_(net), models_(models), opt_(opt) {
+  gc_at_ = opt.gc_records;
   scale_ = static_cast<float>(opt.lm_scale);
   wordpen_ = static_cast<float>(opt.word_pen);
   pscale_ = static_cast<float>(opt.pr_scale);
@@ -293,6 +294,7 @@ void Decoder::start() {
   cache_.reset();
   paths_.clear();
   aligns_.clear();
+  gc_at_ = opt_.gc_records;
   emitted_ = -1;
   frame_ = 0;
   nact_ = 0;
@@ -380,7 +382,7 @@ void Decoder::collect_garbage() {
     for (int k = 0; k < nslots_[n]; ++k) fix(toks(n)[k]);
   fix(gen_max_);
   if (emitted_ >= 0) emitted_ = pmark[emitted_] - 1;
-  gc_at_ = std::max<size_t>(1 << 16, 2 * (paths_.size() + aligns_.size()));
+  gc_at_ = std::max<size_t>(opt_.gc_records, 2 * (paths_.size() + aligns_.size()));
 }
 
 // ---- traceback ----

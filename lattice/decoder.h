@@ -34,6 +34,9 @@ struct DecoderOptions {
   double pr_scale = 1.0;      // -r
   bool states = false;        // -f: keep state alignment
   bool models = false;        // -m: keep model alignment
+  // Path and alignment records kept before unreferenced ones are
+  // reclaimed (the pool then grows to twice what survives).
+  size_t gc_records = 1 << 16;
 };
 
 // One state or model segment of a word (HTK LAlign).
@@ -162,7 +165,7 @@ class Decoder {
 
   std::vector<PathRec> paths_;
   std::vector<AlignRec> aligns_;
-  size_t gc_at_ = 1 << 16;
+  size_t gc_at_ = 0;
   std::vector<float> qsa_;
   std::vector<int> remap_;
 

@@ -13,34 +13,34 @@ ToolSpec hvite_tool_spec() {
   spec.options = {
       {'a', "", "", "align from label files", "off"},
       {'b', "s", "s", "def s as utterance boundary word", "none"},
-      {'c', "f", "f", "tied mixture pruning threshold (unused)", "10.0"},
+      {'c', "f", "f", "tied mixture pruning (unused)", "10.0"},
       {'d', "s", "s", "dir to find hmm definitions", "current"},
       {'f', "", "", "output full state alignment", "off"},
       {'i', "s", "s", "Output transcriptions to MLF s", "off"},
-      {'j', "i", "i", "decode files on i threads (output as 1 thread)", "1"},
+      {'j', "i", "i", "decode files on i threads", "1"},
       {'l', "s", "s", "dir to store label files", "current"},
       {'m', "", "", "output model alignment", "off"},
       {'o', "s", "s", "output label formating NCSTWMX", "none"},
       {'p', "f", "f", "inter model trans penalty (log)", "0.0"},
       {'r', "f", "f", "pronunciation prob scale factor", "1.0"},
       {'s', "f", "f", "grammar scale factor", "1.0"},
-      {'t', "f|ff", "f [f f]", "set pruning threshold [inc limit]", "0.0"},
+      {'t', "f|ff", "f [f f]", "set pruning threshold", "0.0"},
       {'u', "i", "i", "set pruning max active", "0"},
       {'v', "f", "f", "set word end pruning threshold", "0.0"},
       {'w', "|s", "[s]", "recognise from network", "off"},
       {'x', "s", "s", "extension for hmm files", "none"},
       {'y', "s", "s", "output label file extension", "rec"},
-      {'R', "s", "s", "stream mode: frames from stdin as s (htk|text)", "off"},
+      {'R', "s", "s", "recognise a stream, format s", "off"},
       standard_option('G'),
       standard_option('H'),
       standard_option('I'),
       standard_option('L'),
-      standard_option('P'),
       standard_option('X'),
   };
   spec.usage_notes =
       "\n -j and -R are GraspHTK additions (HTK's -j is MLLR adaptation, not\n"
-      " supported). -R recognises a live stream: frames are read from stdin\n"
+      " supported). -j gives the same output as one thread, in the same\n"
+      " order. -R recognises a live stream: frames are read from stdin\n"
       " (or a data file named after the HMM list) as HTK parameter data (htk)\n"
       " or text rows (text); each word is printed as \"start end word score\"\n"
       " as soon as every surviving token agrees on it, then \".\" at the end.\n";
