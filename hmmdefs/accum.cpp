@@ -121,7 +121,7 @@ uint64_t set_fingerprint(const fb::FlatSet& set, const AccLayout& layout) {
   for (const auto& t : set.trans) h.bytes(t.log_a.data(), t.log_a.size() * sizeof(double));
   for (const auto& c : set.comps) h.pod(c.weight);
   h.bytes(set.mean.data(), set.mean.size() * sizeof(double));
-  h.bytes(set.inv_var.data(), set.inv_var.size() * sizeof(double));
+  h.bytes(set.block_ivar.data(), set.block_ivar.size() * sizeof(float));
   return h.h;
 }
 

@@ -29,31 +29,49 @@ int min_duration(const FlatTrans& t) {
   return d[N] > N ? -1 : d[N];
 }
 
-// Four partial sums, one per vector lane, in a fixed order: the result is
-// the same bytes with SSE2 or AVX2 (no fused multiply-add is formed in
-// ISO C++ mode), so machines of a cluster agree.
-__attribute__((target_clones("avx2", "default")))
-static double diag_gauss_sum(const double* x, const double* m, const double* iv, int dim) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  int k = 0;
-  for (; k + 4 <= dim; k += 4) {
-    const double d0 = x[k] - m[k], d1 = x[k + 1] - m[k + 1];
-    const double d2 = x[k + 2] - m[k + 2], d3 = x[k + 3] - m[k + 3];
-    s0 += d0 * d0 * iv[k];
-    s1 += d1 * d1 * iv[k + 1];
-    s2 += d2 * d2 * iv[k + 2];
-    s3 += d3 * d3 * iv[k + 3];
+void FlatSet::build_blocks(const std::vector<float>& variances) {
+  const int G = n_gauss(), B = (G + kLanes - 1) / kLanes;
+  block_mean.assign(static_cast<size_t>(B) * dim * kLanes, 0.0f);
+  block_ivar.assign(static_cast<size_t>(B) * dim * kLanes, 0.0f);
+  block_gconst.assign(static_cast<size_t>(B) * kLanes, 0.0f);
+  for (int g = 0; g < G; ++g) {
+    const int b = g / kLanes, l = g % kLanes;
+    block_gconst[b * kLanes + l] = gconst[g];
+    for (int k = 0; k < dim; ++k) {
+      const size_t o = (static_cast<size_t>(b) * dim + k) * kLanes + l;
+      block_mean[o] = static_cast<float>(mean[static_cast<size_t>(g) * dim + k]);
+      // HTK inverts the variances in place (ConvDiagC), clamped to
+      // [1e-30, 1e30], in single precision.
+      float v = variances[static_cast<size_t>(g) * dim + k];
+      v = std::min(std::max(v, 1e-30f), 1e30f);
+      block_ivar[o] = 1.0f / v;
+    }
   }
-  for (; k < dim; ++k) {
-    const double d = x[k] - m[k];
-    s0 += d * d * iv[k];
-  }
-  return (s0 + s1) + (s2 + s3);
 }
 
-double FlatSet::log_gauss(int g, const double* x) const {
-  const size_t o = static_cast<size_t>(g) * dim;
-  return -0.5 * (gconst[g] + diag_gauss_sum(x, &mean[o], &inv_var[o], dim));
+// Each lane runs HTK's IDOutP sum for one Gaussian: the lanes are
+// independent, so vectorising does not reorder any float operation and
+// every instruction set gives the same bytes.
+__attribute__((target_clones("avx2", "default")))
+static void gauss_block(const float* x, const float* m, const float* iv, const float* gc, int dim,
+                        float* out) {
+  constexpr int L = FlatSet::kLanes;
+  float sum[L];
+  for (int l = 0; l < L; ++l) sum[l] = gc[l];
+  for (int k = 0; k < dim; ++k) {
+    const float xk = x[k];
+    for (int l = 0; l < L; ++l) {
+      const float d = xk - m[k * L + l];
+      sum[l] += d * d * iv[k * L + l];
+    }
+  }
+  for (int l = 0; l < L; ++l) out[l] = -0.5f * sum[l];
+}
+
+void FlatSet::log_gauss_block(int b, const float* x, float* out) const {
+  const size_t o = static_cast<size_t>(b) * dim * kLanes;
+  gauss_block(x, &block_mean[o], &block_ivar[o], &block_gconst[static_cast<size_t>(b) * kLanes],
+              dim, out);
 }
 
 void FlatTrans::index_arcs() {
@@ -88,19 +106,35 @@ ForwardBackward::ForwardBackward(const FlatSet& set, PruneSettings prune, Update
       state_stamp_(set.states.size(), 0),
       comp_cache_(set.comps.size(), 0.0),
       comp_stamp_(set.states.size(), 0),
+      gauss_cache_(static_cast<size_t>(set.n_blocks()) * FlatSet::kLanes, 0.0f),
+      block_stamp_(set.n_blocks(), 0),
       occt_(1, 0.0) {}
 
-double ForwardBackward::state_prob(int s, const double* x) {
+float ForwardBackward::gauss_prob(int g, const float* x) {
+  const int b = g / FlatSet::kLanes;
+  if (block_stamp_[b] != stamp_) {
+    block_stamp_[b] = stamp_;
+    set_.log_gauss_block(b, x, &gauss_cache_[static_cast<size_t>(b) * FlatSet::kLanes]);
+  }
+  return gauss_cache_[g];
+}
+
+// A state's output probability as HTK's ShStrP forms it: one component's
+// density as it is, several summed with LAdd, rounded to float each step.
+double ForwardBackward::state_prob(int s, const float* x) {
   if (state_stamp_[s] == stamp_) return state_cache_[s];
   const FlatState& st = set_.states[s];
-  double p;
+  float p;
   if (st.n_comp == 1) {
-    p = set_.log_gauss(set_.comps[st.first_comp].gauss, x);
+    p = gauss_prob(set_.comps[st.first_comp].gauss, x);
   } else {
-    p = kLZero;
+    p = static_cast<float>(kLZero);
     for (int m = 0; m < st.n_comp; ++m) {
       const MixComp& c = set_.comps[st.first_comp + m];
-      if (c.log_weight > kLMinMix) p = log_add(p, c.log_weight + set_.log_gauss(c.gauss, x));
+      if (c.log_weight > kLMinMix) {
+        const float wp = static_cast<float>(c.log_weight) + gauss_prob(c.gauss, x);
+        p = static_cast<float>(log_add(p, wp));
+      }
     }
   }
   state_stamp_[s] = stamp_;
@@ -118,7 +152,7 @@ void ForwardBackward::set_out_probs(int t, int q_hi, int q_lo) {
   c.pos = out_buf_.size();
   out_buf_.resize(c.pos + off_[q_hi + 1] - off_[q_lo]);
   ++stamp_;
-  const double* x = obs_ + static_cast<size_t>(t - 1) * set_.dim;
+  const float* x = obs_ + static_cast<size_t>(t - 1) * set_.dim;
   for (int q = q_lo; q <= q_hi; ++q) {
     const FlatModel& m = model(q);
     double* o = &out_buf_[c.pos + off_[q] - off_[q_lo]];
@@ -252,7 +286,7 @@ bool ForwardBackward::backward(double thresh) {
   return pr_ > kLSmall;
 }
 
-bool ForwardBackward::run(const std::vector<int>& models, const double* obs, int T,
+bool ForwardBackward::run(const std::vector<int>& models, const float* obs, int T,
                           UttAccum& acc, Reporter& rep, const std::string& data_name) {
   const int Q = static_cast<int>(models.size());
   Q_ = Q;
@@ -448,7 +482,7 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
     x -= pr;
     occt[i] = (x > kMinEArg) ? std::exp(x) : 0.0;
   }
-  const double* ot = obs_ + static_cast<size_t>(t - 1) * set_.dim;
+  const float* ot = obs_ + static_cast<size_t>(t - 1) * set_.dim;
   const int dim = set_.dim;
   if (flags_.means || flags_.vars || flags_.weights) {
     for (int j = 2; j < N; ++j) {
@@ -469,7 +503,7 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
         for (int c = 0; c < st.n_comp; ++c) {
           const MixComp& mc = set_.comps[st.first_comp + c];
           comp_cache_[st.first_comp + c] =
-              mc.log_weight > kLMinMix ? set_.log_gauss(mc.gauss, ot) : kLZero;
+              mc.log_weight > kLMinMix ? gauss_prob(mc.gauss, ot) : kLZero;
         }
       }
       double ste_sum = 0.0;

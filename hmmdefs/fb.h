@@ -34,13 +34,13 @@ class ForwardBackward {
  public:
   ForwardBackward(const FlatSet& set, PruneSettings prune, UpdateFlags flags);
 
-  // Aligns observations (T frames x set.dim, row-major) with the model
+  // Aligns observations (T frames x set.dim, row-major floats) with the model
   // sequence (physical model indices) and adds the statistics to acc.
   // Returns false, after HTK's trace lines (at trace level 1) and warning
   // 7324 through rep, when the utterance cannot be aligned: too few
   // frames for the models, or no path inside the largest beam. acc is
   // left untouched then. data_name is used in messages.
-  bool run(const std::vector<int>& models, const double* obs, int T, UttAccum& acc,
+  bool run(const std::vector<int>& models, const float* obs, int T, UttAccum& acc,
            Reporter& rep, const std::string& data_name);
 
  private:
@@ -53,7 +53,8 @@ class ForwardBackward {
   void forward(UttAccum& acc, Reporter& rep);
   void accumulate(int t, int q, UttAccum& acc);
   double max_model_prob(int q, int t, int minq) const;
-  double state_prob(int s, const double* x);
+  double state_prob(int s, const float* x);
+  float gauss_prob(int g, const float* x);
   double* beta(int t, int q) { return &beta_buf_[bcol_[t].pos + off_[q] - off_[bcol_[t].lo]]; }
   const double* beta(int t, int q) const {
     return &beta_buf_[bcol_[t].pos + off_[q] - off_[bcol_[t].lo]];
@@ -75,7 +76,7 @@ class ForwardBackward {
   std::vector<int> off_;      // 1..Q+1: first composite state of each model
   std::vector<int> min_dur_;  // 1..Q
   int Q_ = 0, T_ = 0;
-  const double* obs_ = nullptr;
+  const float* obs_ = nullptr;
   double pr_ = 0.0;
   // Beam limits (1..T) and the stored columns.
   std::vector<int> q_lo_, q_hi_;
@@ -87,6 +88,8 @@ class ForwardBackward {
   std::vector<long> state_stamp_;
   std::vector<double> comp_cache_;  // component log densities, per comp
   std::vector<long> comp_stamp_;
+  std::vector<float> gauss_cache_;  // per Gaussian, filled a block at a time
+  std::vector<long> block_stamp_;
   long stamp_ = 0;
   // Forward pass: two alpha columns over all composite states.
   std::vector<double> alpha_, alpha1_;

@@ -77,15 +77,25 @@ struct FlatSet {
   // Gaussians (one per distinct mixture component pdf).
   std::vector<int> gauss_mean;   // distinct mean vector of each Gaussian
   std::vector<int> gauss_var;    // distinct variance vector of each Gaussian
-  std::vector<double> mean;      // gaussians x dim, contiguous
-  std::vector<double> inv_var;   // gaussians x dim
-  std::vector<double> gconst;    // per Gaussian
+  std::vector<double> mean;      // gaussians x dim, contiguous (accumulation)
+  std::vector<float> gconst;     // per Gaussian
   int n_mean_vecs = 0, n_var_vecs = 0;
   int n_gauss() const { return static_cast<int>(gconst.size()); }
 
-  // Log density of Gaussian g at x (HTK's diagonal-covariance form
-  // -0.5 (gConst + sum (x-m)^2/v)).
-  double log_gauss(int g, const double* x) const;
+  // Likelihoods are computed as HTK computes them, in single precision:
+  // sum = gConst; sum += (x-m)*(x-m)*(1/v) term by term in dimension
+  // order; -0.5*sum. Doing the same arithmetic gives HTK's values to the
+  // bit, so pruning decisions and posteriors follow HTK's. Gaussians are
+  // stored in blocks of kLanes, dimension-major inside a block, so one
+  // block is evaluated with vector instructions, one Gaussian per lane.
+  static constexpr int kLanes = 8;
+  std::vector<float> block_mean, block_ivar;  // blocks x dim x kLanes
+  std::vector<float> block_gconst;            // blocks x kLanes
+  int n_blocks() const { return static_cast<int>(block_gconst.size()) / kLanes; }
+  // Fills the block arrays from mean, the variances and gconst.
+  void build_blocks(const std::vector<float>& variances);
+  // Log densities of the kLanes Gaussians of block b at x.
+  void log_gauss_block(int b, const float* x, float* out) const;
 };
 
 // HTK's minimum-duration of a transition matrix (HFB SetMinDurs): the

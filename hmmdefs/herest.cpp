@@ -74,6 +74,7 @@ Trainer::Trainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
   std::unordered_map<const StateInfo*, int> smap;
   std::unordered_map<const MixPdf*, int> gmap;
   std::unordered_map<const ParamVec*, int> umap, vmap;
+  std::vector<float> variances;  // per Gaussian, for the likelihood blocks
   for (HmmDef* h : hs.physical_hmms()) {
     fb::FlatModel fm;
     fm.name = h->name;
@@ -118,19 +119,21 @@ Trainer::Trainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
           if (v >= static_cast<int>(b.var_users.size())) b.var_users.push_back(0);
           ++b.var_users[v];
           for (float m : mp->mean->v) flat_.mean.push_back(m);
-          for (float v2 : mp->var->v) flat_.inv_var.push_back(1.0 / v2);
+          variances.insert(variances.end(), mp->var->v.begin(), mp->var->v.end());
           flat_.gconst.push_back(mp->gconst);
         }
         fb::MixComp c;
         c.gauss = g;
         c.weight = me.weight;
-        c.log_weight = me.weight <= MINMIX ? LZERO : std::log(static_cast<double>(me.weight));
+        // HTK keeps log weights in single precision (MixLogWeight).
+        c.log_weight = me.weight <= MINMIX ? LZERO : static_cast<float>(std::log(me.weight));
         flat_.comps.push_back(c);
       }
       flat_.states.push_back(fs);
     }
     flat_.models.push_back(std::move(fm));
   }
+  flat_.build_blocks(variances);
   flat_.n_mean_vecs = static_cast<int>(b.mean_vecs.size());
   flat_.n_var_vecs = static_cast<int>(b.var_vecs.size());
   layout_ = AccLayout::build(flat_);
@@ -149,7 +152,6 @@ struct Worker {
   fb::ForwardBackward fb;
   UttAccum utt;
   AccTotals totals;
-  std::vector<double> obs;
 };
 
 // What an utterance printed, and how it ended, kept until its turn to be
@@ -238,12 +240,7 @@ int Trainer::accumulate(const std::vector<std::string>& files, const LabelStore&
     if ((obs.kind & kind_mask) != (hs_.opts.parm_kind & kind_mask))
       raise(7350, strf("CheckData: Parameterisation in %s is incompatible with hset",
                        file.c_str()));
-    const int T = obs.frames();
-    w.obs.resize(static_cast<size_t>(T) * obs.dim());
-    for (int t = 0; t < T; ++t)
-      for (int k = 0; k < obs.dim(); ++k)
-        w.obs[static_cast<size_t>(t) * obs.dim() + k] = obs.data(t, k);
-    if (!w.fb.run(seq, w.obs.data(), T, w.utt, r, file)) return false;
+    if (!w.fb.run(seq, obs.data.data(), obs.frames(), w.utt, r, file)) return false;
     w.totals.add(w.utt);
     return true;
   };
