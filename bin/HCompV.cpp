@@ -1,23 +1,45 @@
 // HCompV: global mean and variance of training data into a prototype HMM,
 // and variance floor macros (HTK 3.4.1 compatible).
 #include "bin/train_args.h"
+#include "htkio/error.h"
 #include "hmmdefs/hcompv.h"
+#include "hmmdefs/hcompv_cmv.h"
 
 using namespace ghtk;
 
 int main(int argc, char** argv) {
   ToolSpec spec{"HCompV",
                 "HCompV [options] [hmmFile] trainFiles...",
-                {{'f', "f", "f", "Output vFloor as f * global var", "none"},
+                {{'c', "s", "dir", "Set output directiry for CMV", "none"},
+                 {'f', "f", "f", "Output vFloor as f * global var", "none"},
+                 {'k', "s", "s", "spkr pattern for CMV", "none"},
                  {'l', "s", "s", "Set segment label to s", "none"},
                  {'m', "", "", "Update means", "off"},
                  {'o', "s", "fn", "Store new hmm def in fn (name only)", "outDir/srcfn"},
+                 {'p', "s", "s", "path pattern for CMV", "none"},
+                 {'q', "s", "nmv", "output type flags for CMV", "m"},
                  {'v', "f", "f", "Set minimum variance to f", "0.0"},
                  standard_option('B'), standard_option('F'), standard_option('G'),
                  standard_option('H'), standard_option('I'), standard_option('L'),
                  standard_option('M'), standard_option('T'), standard_option('X')},
                 2019, ""};
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
+    if (a.has('c')) {
+      CmvJob cmv;
+      cmv.data_files = a.positional();
+      cmv.config = &a.config();
+      cmv.out_dir = a.str('c');
+      cmv.speaker_mask = a.str_or('k', "");
+      cmv.path_mask = a.str_or('p', "");
+      cmv.flags = a.str_or('q', "m");
+      if (a.has('k') && cmv.speaker_mask.find('%') == std::string::npos)
+        raise(2019, "HCompV: Speaker mask invalid");
+      if (a.has('p') && cmv.path_mask.find('%') == std::string::npos)
+        raise(2019, "HCompV: Path mask invalid");
+      if (cmv.data_files.empty()) raise(2019, "HCompV: Training data file name expected");
+      run_hcompv_cmv(cmv, r);
+      return 0;
+    }
     HCompVJob job;
     const Config& cfg = a.config();
     job.update_means = a.has('m') || cfg.bool_or("HCOMPV", "UPDATEMEANS", false);

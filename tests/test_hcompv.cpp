@@ -103,3 +103,29 @@ TEST(HCompVErrors, SegmentsDataAndModel) {
   expect_tool_failure("HCompV -C config -M err proto/erg3",
                       "ERROR [+2019]  HCompV: Training data file name expected");
 }
+
+TEST(HCompVCmv, PerSpeakerNormalisationMatchesHtk) {
+  TempDir d;
+  copy_tree(init_data("input"), d.path());
+  std::filesystem::create_directory(d / "cmv");
+  const std::string cmd = command_lines(init_data("commands.txt"))[11];
+  const RunResult r = run_line(cmd, d.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, slurp(init_data("htk/logs/cmd12.log")));
+  for (const char* spk : {"1", "2", "3", "4", "5", "6"})
+    EXPECT_EQ(slurp(d / (std::string("cmv/") + spk)),
+              slurp(init_data(std::string("htk/cmv/") + spk)))
+        << spk;
+}
+
+TEST(HCompVCmv, Errors) {
+  expect_tool_failure("HCompV -C config -c err -k x% -S train.scp",
+                      "ERROR [+2039]  HCompV: AccGenUtt: speaker pattern matching failure on "
+                      "file: data/f01.usr");
+  expect_tool_failure("HCompV -C config -c err -k data/f0%.usr -q mm -S train.scp",
+                      "ERROR [+2019]  HCompV: ReportOutput: Unrecognisable output flag setting: mm");
+  expect_tool_failure("HCompV -C config -c err -k data/f0%.usr -p x% -S train.scp",
+                      "ERROR [+2039]  HCompV: ExportNMV: path pattern matching failure");
+  expect_tool_failure("HCompV -C config -c err -k nopercent -S train.scp",
+                      "ERROR [+2019]  HCompV: Speaker mask invalid");
+}
