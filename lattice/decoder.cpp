@@ -10,8 +10,12 @@ namespace {
 constexpr float kLSmall = -0.5e10f;
 constexpr float kLZero = -1.0e10f;
 
+// HTK keeps a pronunciation's probability as a float log (HDict NewPron).
 float log_pron_prob(const Pronunciation* p) {
-  return p ? static_cast<float>(std::log(p->prob)) : 0.0f;
+  if (!p) return 0.0f;
+  const float prob = static_cast<float>(p->prob);
+  if (prob >= 1e-6f && prob <= 1.0f) return static_cast<float>(std::log(prob));
+  return prob >= 0.0f && prob < 1e-6f ? -1.0e10f : 0.0f;
 }
 }  // namespace
 
@@ -451,11 +455,13 @@ void Decoder::trace_arcs(const Tok& end, DecodeResult& res) const {
       prlk = paths_[p.prev].like;
     }
     float wp = pron ? wordpen_ : 0.0f;
-    arc.aclike = p.like - prlk - p.lm * scale_ - wp;
+    // Single precision, rounded where HTK's LatFromPaths rounds.
+    float ac = static_cast<float>(p.like - prlk - p.lm * scale_ - wp);
     if (pron) {
-      arc.aclike -= log_pron_prob(pron) * pscale_;
+      ac -= log_pron_prob(pron) * pscale_;
       arc.prlike = log_pron_prob(pron);
     }
+    arc.aclike = ac;
     arc.lmlike = p.lm;
     arc.like = p.like;
     if (p.align >= 0) align_segments(&p, p.align, p.like - p.lm * scale_ - wp, arc);

@@ -47,6 +47,7 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
     : opt_(opt), cfg_(cfg), rep_(rep), impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
   const MmfConfig mcfg = MmfConfig::from(cfg);
+  im.hs.allow_tee = true;  // HVite keeps tee (entry->exit) transitions
   for (const auto& f : opt.mmfs) add_mmf(im.hs, f);
   make_hmm_set(im.hs, opt.hmm_list);
   load_hmm_set(im.hs, opt.hmm_dir, opt.hmm_ext, mcfg, &rep);

@@ -54,8 +54,12 @@ Transcription transcription_from_result(const DecodeResult& res, const DecoderMo
       if (out.empty()) continue;
       Label l;
       l.name = out;
-      l.score = as_float(as_float(a.aclike) + as_float(a.lmlike) * sc.lm_scale +
-                         as_float(a.prlike) * sc.pr_scale + sc.word_pen);
+      // HTK's LArcTotLike, evaluated in single precision.
+      const float lms = static_cast<float>(sc.lm_scale), prs = static_cast<float>(sc.pr_scale);
+      const float wp = static_cast<float>(sc.word_pen);
+      float tot = static_cast<float>(a.aclike) * 1.0f + static_cast<float>(a.lmlike) * lms;
+      tot = tot + static_cast<float>(a.prlike) * prs;
+      l.score = tot + wp;
       l.start = printed(frame_time(a.start_frame, sc.period));
       l.end = printed(frame_time(a.end_frame, sc.period));
       ll.labels.push_back(l);

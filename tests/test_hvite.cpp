@@ -168,3 +168,46 @@ TEST(HVite, ThreadsGiveIdenticalOutputInOrder) {
   EXPECT_EQ(d.out("one.mlf"), d.out("two.mlf"));
   EXPECT_EQ(d.out("one.mlf"), d.out("four.mlf"));
 }
+
+TEST(HVite, TeeModelsPronunciationProbsAndOutputSymbolsAsHtk) {
+  GraspDir d;
+  // An "sp" tee model (1 emitting state, copied from SIL's third state,
+  // entry->exit 0.3) after some words; GARB with two weighted
+  // pronunciations; REL printed as RELEASE, SIL printed as nothing.
+  std::string mmf = slurp(golden("htk/hmm10/hmmdefs"));
+  std::string sil = mmf.substr(mmf.find("~h \"SIL\""));
+  std::string st = sil.substr(sil.find("<STATE> 3"), sil.find("<STATE> 4") - sil.find("<STATE> 3"));
+  st.replace(0, 9, "<STATE> 2");
+  spit(d.tmp / "hmmdefs", mmf + "~h \"sp\"\n<BEGINHMM>\n<NUMSTATES> 3\n" + st +
+                              "<TRANSP> 3\n 0 0.7 0.3\n 0 0.6 0.4\n 0 0 0\n<ENDHMM>\n");
+  spit(d.tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
+  spit(d.tmp / "dict",
+       "Add Add sp\nCMF CMF\nGARB 0.7 GARB\nGARB 0.3 GARB sp\nLat Lat\nPE PE\nPMF PMF sp\n"
+       "PoD PoD\nPoE PoE\nPoH PoH\nPoI PoI\nPoS PoS\nREL [RELEASE] REL sp\nSIL [] SIL\n"
+       "TVI TVI\nTVII TVII\nTip Tip\nTpd Tpd\n");
+  std::string h = golden("htk");
+  RunResult r = run(tool("HVite") + " -T 1 -C " + h + "/config -H hmmdefs -i m.mlf -m -r 0.5 -p -5 -w " +
+                        h + "/grasp.slf dict models.lst corpus/data/u1_test_001.usr",
+                    d.tmp.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // HTK 3.4.1 on the same files.
+  EXPECT_EQ(r.out,
+            "Read 18 physical / 18 logical HMMs\nRead lattice with 23 nodes / 66 arcs\n"
+            "Created network with 57 nodes / 117 links\nFile: corpus/data/u1_test_001.usr\n"
+            "SIL Tip GARB REL GARB SIL Tip REL GARB SIL  ==  [674 frames] 17.3716 "
+            "[Ac=11763.4 LM=-55.0] (Act=54.2)\n");
+  EXPECT_HEAD(d.out("m.mlf"),
+              "#!MLF!#\n\"corpus/data/u1_test_001.rec\"\n"
+              "0 6700000 SIL 4693.169922 SIL -5.000000\n"
+              "6700000 8900000 Tip 313.898376 Tip -5.000000\n"
+              "8900000 10400000 GARB 675.344299 GARB -5.000000\n"
+              "10400000 25999999 REL 1065.161621 REL -5.000000\n"
+              "25999999 25999999 sp -1.203973\n");
+  r = run(tool("HVite") + " -C " + h + "/config -H hmmdefs -i w.mlf -r 0.5 -p -5 -w " + h +
+              "/grasp.slf dict models.lst corpus/data/u1_test_001.usr",
+          d.tmp.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_HEAD(d.out("w.mlf"),
+              "#!MLF!#\n\"corpus/data/u1_test_001.rec\"\n"
+              "6700000 8900000 Tip 308.898376\n");
+}
