@@ -88,3 +88,16 @@ TEST(HRestErrors, SegmentsModelAndOptions) {
                       "ERROR [+2220]  SetuFlags: Unknown update flag z");
   expect_tool_failure("HRest -C config -i 0 -M err hmm1/B data/f01.usr", "ERROR [+");
 }
+
+TEST(HRestInitCorpus, TwoStreamChainHCompVHInitHRest) {
+  TempDir d;
+  copy_tree(init_data("input"), d.path());
+  const std::vector<std::string> cmds = command_lines(init_data("commands.txt"));
+  for (int i = 12; i < 15; ++i) {
+    std::filesystem::create_directories(d / ("ms" + std::to_string(i - 12)));
+    const RunResult r = run_line(cmds[i], d.path());
+    ASSERT_EQ(r.status, 0) << cmds[i] << "\n" << r.err;
+    EXPECT_EQ(r.out, slurp(init_data("htk/logs/cmd" + std::to_string(i + 1) + ".log"))) << cmds[i];
+  }
+  expect_same_files(d.path(), init_data("htk"), {"ms0/ms3", "ms0/vFloors", "ms1/ms3", "ms2/ms3"});
+}
