@@ -1,4 +1,5 @@
 // Consistency checks of a loaded set (HTK CheckHSet and below).
+#include <cmath>
 #include <unordered_set>
 
 #include "hmmdefs/likelihood.h"
@@ -20,6 +21,9 @@ struct Checker {
     if (!mp.mean || mp.mean->size() != width)
       raise(7030, strf("CheckMix: mean of %s has size %d, stream width is %d", where.c_str(),
                        mp.mean ? mp.mean->size() : 0, width));
+    for (int k = 0; k < width; ++k)
+      if (!std::isfinite(mp.mean->v[k]))
+        raise(7030, strf("CheckMix: mean %d of %s is not a number (%e)", k + 1, where.c_str(), mp.mean->v[k]));
     switch (mp.ckind) {
       case CovKind::Diag:
       case CovKind::InvDiag:
@@ -28,7 +32,7 @@ struct Checker {
                            mp.var ? mp.var->size() : 0, width));
         // HTK accepts these and then computes with a meaningless gConst.
         for (int k = 0; k < width; ++k)
-          if (!(mp.var->v[k] > 0.0f))
+          if (!(mp.var->v[k] > 0.0f) || !std::isfinite(mp.var->v[k]))
             raise(7030, strf("CheckMix: variance %d of %s is not positive (%e)", k + 1, where.c_str(),
                              mp.var->v[k]));
         break;
@@ -51,7 +55,7 @@ struct Checker {
       sum += me.weight;
       if (me.weight > MINMIX && seen.insert(me.pdf.get()).second) mix(name, *me.pdf, state, s, m + 1);
     }
-    if (sum < 0.99 || sum > 1.01)
+    if (!(sum >= 0.99 && sum <= 1.01))  // also catches NaN
       raise(7031, strf("CheckStream: %s: Mix weights sum %e for stream %d, state %d", name.c_str(), sum, s, state));
   }
 

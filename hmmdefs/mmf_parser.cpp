@@ -190,7 +190,7 @@ TransPtr MmfParser::get_trans_mat() {
         sum += p;
         p = p <= MINLARG ? static_cast<float>(LZERO) : static_cast<float>(std::log(static_cast<double>(p)));
       }
-      if (sum < 0.99f || sum > 1.01f)
+      if (!(sum >= 0.99f && sum <= 1.01f))  // also catches NaN
         raise(7031, strf("GetTransMat: Bad Trans Mat Sum in Row %d (sum %e) at ", i + 1, sum) + src_.position());
     }
     for (int j = 0; j < n; ++j) m[(n - 1) * n + j] = static_cast<float>(LZERO);

@@ -193,7 +193,7 @@ void Writer::trans(const TransMat& t, bool in_macro) {
         sum += row[j];
       }
       if (sum == 0.0f) raise(7031, strf("PutTransMat: Row %d of transition mat is all zero", i + 1));
-      if (sum < 0.99f || sum > 1.01f)
+      if (!(sum >= 0.99f && sum <= 1.01f))
         raise(7031, strf("PutTransMat: Row %d of transition mat sum = %f", i + 1, sum));
       for (float& p : row) p /= sum;
     }

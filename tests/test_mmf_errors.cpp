@@ -129,6 +129,16 @@ TEST(MmfErrors, ZeroAndNegativeVariance) {
   }
 }
 
+TEST(MmfErrors, NotANumber) {
+  Case c;
+  EXPECT_EQ(Case::inner(c.load(std::string(kOpts) + replace(kModel, "<MEAN> 2 0 0", "<MEAN> 2 0 nan"))).code, 7030);
+  Case d;
+  EXPECT_EQ(Case::inner(d.load(std::string(kOpts) + replace(kModel, "<VARIANCE> 2 1 1", "<VARIANCE> 2 1 inf"))).code,
+            7030);
+  Case e;
+  EXPECT_EQ(Case::inner(e.load(std::string(kOpts) + replace(kModel, "0 0.5 0.5", "0 nan 0.5"))).code, 7031);
+}
+
 TEST(MmfErrors, CovarianceKindAgainstGlobalKind) {
   Case c;
   std::string opts = "~o <VECSIZE> 2 <USER> <FULLC>\n";
@@ -200,7 +210,7 @@ TEST(MmfErrors, MutatedFilesNeverCrash) {
 TEST(MmfErrors, TransitionMatrixSize) {
   Case c;
   HtkError e = c.load(std::string(kOpts) + replace(kModel, "<TRANSP> 3\n0 1 0\n0 0.5 0.5\n0 0 0",
-                                                   "<TRANSP> 2\n0 1\n0 0"));
+                                                   "<TRANSP> 4\n0 1 0 0\n0 0.5 0.5 0\n0 0 0.5 0.5\n0 0 0 0"));
   EXPECT_EQ(Case::inner(e).code, 7030);
 }
 
