@@ -214,7 +214,9 @@ void LabelStore::add_mlf(const std::string& path) {
       if (!header_ok(line)) raise(6551, "LoadMasterFile: MLF file header is missing in " + path);
     } else if (in_entry) {
       if (is_dot_line(line)) {
-        added.back().end = pos;
+        // A final "." without a line end ends the table entry, but HTK's
+        // label reader then takes it as a label named ".".
+        added.back().end = next == text.size() && line == "." ? next : pos;
         in_entry = false;
       }
     } else {

@@ -188,3 +188,12 @@ TEST(Mlf, LabelFileWriter) {
   write_label_file(d / "x.lab", parse_label_text("a\n///\nb\n", "x"));
   EXPECT_EQ(slurp(d / "x.lab"), "a\n///\nb\n");
 }
+
+TEST(Mlf, FinalDotWithoutLineEndIsALabelAsInHtk) {
+  // HTK 3.4.1 (HLEd on this MLF) reads the last entry as "0 1 a" and ".".
+  TempDir d;
+  spit(d / "m.mlf", "#!MLF!#\n\"*/a.lab\"\n0 1 a\n.");
+  LabelStore store;
+  store.add_mlf(d / "m.mlf");
+  EXPECT_EQ(format_label_text(store.load("a.lab")), "0 1 a\n.\n");
+}
