@@ -98,6 +98,16 @@ TEST(MmfTied, UpdatingASharedMeanChangesEveryUseAndIsWrittenOnce) {
   EXPECT_EQ(text.find("9.000000e+00", text.find("9.000000e+00") + 1), std::string::npos);
 }
 
+TEST(MmfOdd, QuotedNamesDurationsSetIdAndDroppedComponents) {
+  // Names with a space and a quote, <HMMSETID>, POISSOND durations, and a
+  // component of weight <= MINMIX that HTK leaves out when writing.
+  ghtk::test::TempDir out, bin;
+  hhed({data("odd.mmf")}, data("odd.list"), out.path(), false);
+  EXPECT_EQ(slurp(out / "odd.mmf"), slurp(data("odd.htk")));
+  hhed({data("odd.mmf")}, data("odd.list"), bin.path(), true);
+  EXPECT_EQ(slurp(bin / "odd.mmf"), slurp(data("odd.htk.bin")));
+}
+
 TEST(MmfFull, FullCovarianceMatchesHHEd) {
   ghtk::test::TempDir out;
   hhed({data("full.mmf")}, data("full.list"), out.path(), false);
