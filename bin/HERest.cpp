@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> files(a.positional().begin() + 1, a.positional().end());
 
     HmmSet hs;
+    hs.allow_tee = true;  // HTK loads these sets with tee models allowed
     for (const OptionValue* h : a.all('H')) add_mmf(hs, h->values[0]);
     make_hmm_set(hs, list);
     load_hmm_set(hs, a.str_or('d', ""), a.str_or('x', ""), mcfg, &r);

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     const MmfConfig mcfg = MmfConfig::from(a.config());
     const std::string script = read_file(a.positional()[0], 2610, "DoEdit");
     HmmSet hs;
+    hs.allow_tee = true;  // HTK loads these sets with tee models allowed
     for (const OptionValue* h : a.all('H')) add_mmf(hs, h->values[0]);
     make_hmm_set(hs, a.positional()[1]);
     load_hmm_set(hs, a.str_or('d', ""), a.str_or('x', ""), mcfg, &r);
