@@ -159,3 +159,28 @@ TEST(HERestThreads, SameBytesForAnyThreadCount) {
   EXPECT_EQ(slurp(d / "j2/hmmdefs"), slurp(d / "j1/hmmdefs"));
   EXPECT_EQ(slurp(d / "j3/hmmdefs"), slurp(d / "j1/hmmdefs"));
 }
+
+// Tee models (an entry->exit transition), made with our HHEd. The log
+// prob per frame is HTK 3.4.1's for the same models and data; two tee
+// models in a row are refused as HTK refuses them.
+TEST(HERestGolden, TeeModels) {
+  TempDir d;
+  setup_recipe_dir(d);
+  run("mkdir tee tee2 out", d.path());
+  spit(d / "tee.hed", "AT 1 7 0.3 {GARB.transP}\n");
+  spit(d / "tee2.hed", "AT 1 7 0.3 {GARB.transP}\nAT 1 11 0.2 {REL.transP}\n");
+  for (const char* t : {"tee", "tee2"})
+    ASSERT_EQ(run(tool("HHEd") + " -H " + golden("htk/hmm10/hmmdefs") + " -M " + t + " " + t +
+                      ".hed models.lst",
+                  d.path())
+                  .status,
+              0);
+  RunResult r = run(herest_cmd("tee/hmmdefs", "out"), d.path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NEAR(logprob_of(r.out), 75.79572, 75.79572 * 1e-6);
+  r = run(herest_cmd("tee2/hmmdefs", "out"), d.path());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ERROR [+7332]  CreateInsts: Cannot have successive Tee models"),
+            std::string::npos)
+      << r.err;
+}
