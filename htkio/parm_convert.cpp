@@ -8,6 +8,7 @@
 #include "htkio/error.h"
 #include "htkio/parm.h"
 #include "htkio/parm_layout.h"
+#include "htkio/parm_xform.h"
 #include "htkio/strings.h"
 
 namespace ghtk {
@@ -99,14 +100,14 @@ Observations convert_table(const Observations& src, ParmKind tgt, const Config& 
     out.data = src.data;
     return out;
   }
-  if (base_kind(cur) != base_kind(tgt))
-    raise(6322, strf("XformBase: conversion of %s to %s is not supported (File %s)",
-                     kind_to_string(cur).c_str(), kind_to_string(tgt).c_str(), name.c_str()));
-
   const int src_used = src.dim();
   const Spans ss = find_spans(cur, src_used);
   const int n_static = ss.s[1] - ss.s[0] + 1;
-  const int tgt_used = total_comps(n_static, tgt);
+  const bool stat_x = base_kind(cur) != base_kind(tgt);
+  // A change to cepstra makes NUMCEPS statics.
+  const int num_ceps = static_cast<int>(cfg.int_or("HPARM", "NUMCEPS", 12));
+  const bool to_cep = stat_x && (base_kind(tgt) == LPCEPSTRA || base_kind(tgt) == MFCC);
+  const int tgt_used = total_comps(to_cep ? num_ceps : n_static, tgt);
   const int n = src.frames();
 
   // DelQualifiers, decided once for all frames: the source columns kept.
@@ -115,7 +116,7 @@ Observations convert_table(const Observations& src, ParmKind tgt, const Config& 
   {
     const bool e_x = has(cur, HASENERGY) && !has(tgt, HASENERGY);
     const bool z_x = has(cur, HASZEROC) && !has(tgt, HASZEROC);
-    const bool base_x = e_x || z_x;
+    const bool base_x = stat_x || e_x || z_x;
     auto erase = [&](int from, int count) { keep.erase(keep.begin() + from, keep.begin() + from + count); };
     if (has(cur, HASACCS) && (base_x || !has(tgt, HASACCS))) {
       erase(ss.s[6], ss.s[7] - ss.s[6] + 1);
@@ -134,13 +135,28 @@ Observations convert_table(const Observations& src, ParmKind tgt, const Config& 
       cur &= ~HASZEROC;
     }
   }
-  // Columns beyond the target size (e.g. thirds the target lacks) are cut,
-  // as HTK's copy into the target-sized row does.
-  const int kept = std::min<int>(static_cast<int>(keep.size()), tgt_used);
+  // XformBase on each row, then the row is cut to the target size (columns
+  // beyond it, e.g. thirds the target lacks, are dropped as HTK's copy into
+  // a target-sized row drops them).
   FrameMatrix m(n, tgt_used);
   m.setZero();
-  for (int r = 0; r < n; ++r)
-    for (int j = 0; j < kept; ++j) m(r, j) = src.data(r, keep[j]);
+  const int n_keep = static_cast<int>(keep.size());
+  if (stat_x) {
+    StaticTransform xf(cur, tgt, num_ceps,
+                       static_cast<int>(cfg.int_or("HPARM", "CEPLIFTER", 22)));
+    const Spans cs = find_spans(cur, n_keep);
+    const int d = cs.s[1] - cs.s[0] + 1;
+    std::vector<float> row(std::max(n_keep, tgt_used));
+    for (int r = 0; r < n; ++r) {
+      for (int j = 0; j < n_keep; ++j) row[j] = src.data(r, keep[j]);
+      const int used = xf.apply(row.data(), d, n_keep);
+      for (int j = 0; j < std::min(used, tgt_used); ++j) m(r, j) = row[j];
+    }
+  } else {
+    const int kept = std::min(n_keep, tgt_used);
+    for (int r = 0; r < n; ++r)
+      for (int j = 0; j < kept; ++j) m(r, j) = src.data(r, keep[j]);
+  }
 
   // AddQualifiers on the table.
   const Spans ts = find_spans(tgt, tgt_used);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "htkio/error.h"
 #include "htkio/parm.h"
@@ -238,4 +239,46 @@ TEST(ParmRead, ExtendedNameSegmentAndLogicalName) {
   Observations c = read_observations(variant("u1_train_005", "compcrc") + "[3,4]", none);
   Observations call = read_observations(variant("u1_train_005", "compcrc"), none);
   EXPECT_TRUE(c.data == call.data.middleRows(3, 2));
+}
+
+TEST(ParmConvert, BaseKindChanges) {
+  // FBANK_E (4 channels + energy) -> MFCC_E with NUMCEPS = 2, no liftering:
+  // c_j = sqrt(2/N) sum_k f_k cos(pi j (k - 0.5) / N).
+  Observations fb;
+  fb.kind = FBANK | HASENERGY;
+  fb.sample_period = 100000;
+  fb.data.resize(1, 5);
+  fb.data << 1.0f, 2.0f, 4.0f, 3.0f, 9.0f;
+  Observations m = convert_observations(fb, MFCC | HASENERGY,
+                                        config_of("NUMCEPS = 2\nCEPLIFTER = 0\n"), "t");
+  ASSERT_EQ(m.dim(), 3);
+  for (int j = 1; j <= 2; ++j) {
+    double c = 0;
+    for (int k = 1; k <= 4; ++k) c += fb.data(0, k - 1) * std::cos(M_PI * j * (k - 0.5) / 4);
+    EXPECT_NEAR(m.data(0, j - 1), c * std::sqrt(0.5), 1e-5);
+  }
+  EXPECT_EQ(m.data(0, 2), 9.0f);  // energy carried over
+  // Liftering multiplies c_j by 1 + L/2 sin(pi j / L).
+  Observations l = convert_observations(fb, MFCC | HASENERGY,
+                                        config_of("NUMCEPS = 2\nCEPLIFTER = 22\n"), "t");
+  EXPECT_NEAR(l.data(0, 1), m.data(0, 1) * (1 + 11 * std::sin(M_PI * 2 / 22)), 1e-4);
+  // MELSPEC -> FBANK is the log, floored at 1; and back.
+  Observations mel;
+  mel.kind = MELSPEC;
+  mel.sample_period = 100000;
+  mel.data.resize(1, 2);
+  mel.data << 0.5f, 20.0f;
+  Observations f = convert_observations(mel, FBANK, config_of(""), "t");
+  EXPECT_FLOAT_EQ(f.data(0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(f.data(0, 1), std::log(20.0f));
+  // LPC -> LPREFC -> LPC is the identity (up to rounding).
+  Observations lpc;
+  lpc.kind = LPC;
+  lpc.sample_period = 100000;
+  lpc.data.resize(1, 3);
+  lpc.data << -0.9f, 0.4f, -0.1f;
+  Observations k = convert_observations(lpc, LPREFC, config_of(""), "t");
+  Observations back = convert_observations(k, LPC, config_of(""), "t");
+  EXPECT_LE((back.data - lpc.data).cwiseAbs().maxCoeff(), 1e-5f);
+  EXPECT_THROW(convert_observations(fb, MFCC, config_of("NUMCEPS = 9\n"), "t"), HtkError);
 }
