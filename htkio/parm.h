@@ -73,7 +73,9 @@ void check_parm_header(const std::string& file, const Config& cfg, int open_code
 ParmKind target_kind(ParmKind src, const Config& cfg);
 
 // Converts decoded source frames to `target` as HParm does: removes
-// qualifiers the target lacks, appends _D/_A/_T regression coefficients
+// qualifiers the target lacks, changes the base kind of the statics where
+// HTK can (LPC/LPREFC/LPCEPSTRA, MELSPEC/FBANK -> MFCC; NUMCEPS, CEPLIFTER),
+// appends _D/_A/_T regression coefficients
 // (DELTAWINDOW, ACCWINDOW, THIRDWINDOW, SIMPLEDIFFS), zero-means the statics
 // for _Z, drops the static energy for _N. src.kind must not have _C/_K.
 // Throws 6322 when the conversion is not possible; name is used in messages.
