@@ -48,6 +48,7 @@ MacroEntry& HmmSet::add_macro(char type, const std::string& name, int fidx) {
   MacroEntry& ref = *m;
   index_[key] = m.get();
   table_.push_back(std::move(m));
+  order_valid_ = false;
   return ref;
 }
 
@@ -89,15 +90,18 @@ void HmmSet::rename_macro(MacroEntry& m, const std::string& new_name) {
 void HmmSet::delete_macro(MacroEntry& m) {
   index_.erase(key_of(m.type, m.name));
   m.type = '*';
+  order_valid_ = false;
 }
 
 std::vector<MacroEntry*> HmmSet::table_order() {
-  std::vector<MacroEntry*> out;
-  out.reserve(table_.size());
-  for (auto& m : table_)
-    if (m->type != '*') out.push_back(m.get());
-  std::sort(out.begin(), out.end(), before_in_table);
-  return out;
+  if (!order_valid_) {  // renaming keeps an entry's bucket, so only adds and deletes reorder
+    order_.clear();
+    for (auto& m : table_)
+      if (m->type != '*') order_.push_back(m.get());
+    std::sort(order_.begin(), order_.end(), before_in_table);
+    order_valid_ = true;
+  }
+  return order_;
 }
 
 std::vector<const MacroEntry*> HmmSet::table_order() const {

@@ -228,6 +228,8 @@ class HmmSet {
   std::unordered_map<std::string, MacroEntry*> index_;  // type + name
   std::vector<std::string> logical_order_;
   uint64_t next_seq_ = 0;
+  std::vector<MacroEntry*> order_;   // table_order() cache
+  bool order_valid_ = false;         // cleared by add_macro/delete_macro
   int num_trans_ = 0, num_states_ = 0, num_mix_ = 0;
 };
 
