@@ -209,18 +209,14 @@ int Trainer::accumulate(const std::vector<std::string>& files, const LabelStore&
   std::vector<Slot> slots(n);
   std::mutex mu;
   size_t printed = 0;
-  std::atomic<size_t> next{0};
+  size_t next = 0;  // guarded by take_mu
+  std::mutex take_mu;
   std::atomic<bool> stop{false};
   const ParmKind kind_mask = static_cast<ParmKind>(~(HASCOMPX | HASCRCC));
 
   // Processes utterance i with worker w; returns false when it was skipped.
-  auto process = [&](Worker& w, size_t i, Reporter& r) -> bool {
+  auto process = [&](Worker& w, size_t i, const Transcription& tr, Reporter& r) -> bool {
     const std::string& file = files[i];
-    const std::string lab_name = labels.label_name_for(file);
-    if (r.tracing(1))
-      r.printf(" Processing Data: %s; Label %s\n", base_name(file).c_str(),
-               base_name(lab_name).c_str());
-    const Transcription tr = labels.load_for(file);
     std::vector<int> seq;
     if (!tr.alternatives.empty()) {
       for (const Label& l : tr.alternatives.front().labels) {
@@ -230,7 +226,8 @@ int Trainer::accumulate(const std::vector<std::string>& files, const LabelStore&
       }
     }
     if (seq.empty()) {
-      r.warning(7325, strf("LoadUtterance: No labels in file %s", lab_name.c_str()));
+      r.warning(7325, strf("LoadUtterance: No labels in file %s",
+                           labels.label_name_for(file).c_str()));
       return false;
     }
     const Observations obs = read_observations(file, cfg);
@@ -258,11 +255,29 @@ int Trainer::accumulate(const std::vector<std::string>& files, const LabelStore&
     BufferReporter br(rep.tool(), rep.trace());
     for (;;) {
       if (stop.load()) break;
-      const size_t i = next.fetch_add(1);
-      if (i >= n) break;
+      // Utterances are taken, and their transcriptions looked up, in file
+      // order: HTK's MLF search remembers where its last hit was, so the
+      // lookups must run in the order of a sequential run.
+      size_t i;
+      Transcription tr;
+      std::exception_ptr label_error;
+      {
+        std::lock_guard<std::mutex> lock(take_mu);
+        i = next++;
+        if (i >= n) break;
+        try {
+          tr = labels.load_for(files[i]);
+        } catch (...) {
+          label_error = std::current_exception();
+        }
+      }
       Slot s;
       try {
-        s.skipped = !process(w, i, br.rep());
+        if (br.rep().tracing(1))
+          br.rep().printf(" Processing Data: %s; Label %s\n", base_name(files[i]).c_str(),
+                          base_name(labels.label_name_for(files[i])).c_str());
+        if (label_error) std::rethrow_exception(label_error);
+        s.skipped = !process(w, i, tr, br.rep());
       } catch (...) {
         s.error = std::current_exception();
         stop.store(true);
