@@ -74,16 +74,15 @@ TEST(MmfTied, BinaryMatchesHHEdAndReadsBack) {
   EXPECT_EQ(slurp(back / "tied.htk.bin"), slurp(data("tied.htk")));
 }
 
-TEST(MmfTied, NaturalByteOrderRoundTrip) {
+TEST(MmfTied, NaturalByteOrderAsHtk) {
+  // HHEd -C (NATURALWRITEORDER = T) -B: little-endian numbers.
   MmfConfig cfg;
   cfg.natural_write_order = cfg.natural_read_order = true;
   HmmSet hs = load_hmm_set({data("tied.mmf")}, data("tied.list"), cfg);
   fix_all_gconsts(hs);
-  std::string bin = format_mmf(hs, 1, true, cfg);
-  EXPECT_NE(bin, slurp(data("tied.htk.bin")));
-  ghtk::test::TempDir dir;
-  ghtk::test::spit(dir / "nat", bin);
-  HmmSet back = load_hmm_set({dir / "nat"}, data("tied.list"), cfg);
+  EXPECT_EQ(format_mmf(hs, 1, true, cfg), slurp(data("tied.htk.natbin")));
+  HmmSet back = load_hmm_set({data("tied.htk.natbin")}, data("tied.list"), cfg);
+  fix_all_gconsts(back);
   EXPECT_EQ(format_mmf(back, 1, false, cfg), slurp(data("tied.htk")));
 }
 
