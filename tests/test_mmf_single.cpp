@@ -85,6 +85,20 @@ TEST(SingleModel, EntryToExitTransitionKeptOnlyWhenAllowed) {
   EXPECT_NEAR(tee.physical_hmms()[0]->trans->prob(0, 2), 0.4, 1e-7);
 }
 
+TEST(SingleModel, OptionsInsideTheModelAsInTheHtkBook) {
+  // "~h name <BeginHMM> <VecSize> n <KIND> <NumStates> N ..." without ~o.
+  ghtk::test::TempDir dir;
+  ghtk::test::spit(dir / "proto", "~h \"proto\"\n<BeginHMM>\n  <VecSize> 2 <MFCC_0> <NullD> <DiagC>\n"
+                                  "  <NumStates> 3\n  <State> 2 <Mean> 2 0.0 0.0 <Variance> 2 1.0 1.0\n"
+                                  "  <TransP> 3 0.0 1.0 0.0 0.0 0.9 0.1 0.0 0.0 0.0\n<EndHMM>\n");
+  MmfConfig cfg;
+  HmmSet hs = load_single_hmm({}, dir / "proto", cfg);
+  EXPECT_EQ(hs.opts.vec_size, 2);
+  EXPECT_EQ(hs.opts.parm_kind, ParmKind(MFCC | HASZEROC));
+  EXPECT_EQ(format_hmm_file(hs, *hs.physical_hmms()[0], false, cfg).substr(0, 65),
+            "~o\n<STREAMINFO> 1 2\n<VECSIZE> 2<NULLD><MFCC_0><DIAGC>\n~h \"proto\"\n");
+}
+
 TEST(SingleModel, UnloadedModelCannotBeWritten) {
   HmmSet hs;
   make_one_hmm(hs, "x");
