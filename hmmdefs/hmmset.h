@@ -142,7 +142,9 @@ struct HmmOptions {
 // One entry of the macro table. Exactly one pointer is set, matching type:
 // 'h' 'l' -> hmm; 's' -> state; 'm' -> mix; 'u' 'v' 'w' 'd' -> vec;
 // 'i' 'c' -> tri; 't' -> trans. Type '*' marks a deleted entry (HTK keeps
-// those in the table; they are skipped everywhere).
+// those in the table; they are skipped everywhere). The structure's own
+// `macro` field must hold the entry's name (define_macro sets both): the
+// writers use it to emit `~x "name"` references.
 struct MacroEntry {
   char type = 0;
   std::string name;
@@ -174,7 +176,8 @@ class HmmSet {
   std::vector<MmfFile> mmfs;
 
   // ---- macro table ----
-  // Adds an entry; HtkError 7036 if (type, name) already exists.
+  // Adds an empty entry (the caller sets its pointer and names the
+  // structure); HtkError 7036 if (type, name) already exists.
   MacroEntry& add_macro(char type, const std::string& name, int fidx);
   // Adds a macro for the structure held by `body` (one pointer set, as in
   // MacroEntry) and gives the structure the macro's name, so that writers
