@@ -112,6 +112,7 @@ class Scanner {
   // A newline reads as a space; the end of the text (or a NUL) as 0.
   void next_char() {
     if (pos_ >= text_.size()) {
+      if (ch_ != 0 || col_ == 0) ++col_;  // the end sits after the last character
       ch_ = 0;
       return;
     }

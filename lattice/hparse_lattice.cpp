@@ -150,6 +150,15 @@ HParseOutput Builder::to_lattice(Net& net, bool compat, Reporter* rep) {
   for (Node* p = net.chain; p; p = p->chain)
     if (p->info->type == NodeType::WdBegin) p->info->num = word_begin_num(p);
 
+  // A link to a node that is no longer on the network's chain (HTK's own
+  // builder can leave one on very deeply nested grammars) is an error, not
+  // a crash.
+  for (Node* p = net.chain; p; p = p->chain)
+    if (p->succ)
+      for (Node* s : p->succ->links)
+        if (!s->info)
+          raise(3131, "GenerateLattice: network refers to a removed node (grammar too deeply "
+                      "nested for HParse's network builder)");
   auto add_link = [&](int s, int e, double lm) {
     SlfLink l;
     l.start = s;

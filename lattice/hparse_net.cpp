@@ -224,15 +224,18 @@ void Builder::delete_link(Node* x, LinkSet* ls) {
   if (it != ls->links.end()) ls->links.erase(it);
 }
 
+// from and to may be the same set (HTK then doubles its links; the
+// indices below keep that behaviour).
 LinkSet* Builder::merge_links(LinkSet* from, LinkSet* to) {
-  for (Node* x : from->links) delete_link(x, to);
-  int nf = static_cast<int>(from->links.size()), nt = static_cast<int>(to->links.size());
+  for (size_t i = 0; i < from->links.size(); ++i) delete_link(from->links[i], to);
+  std::vector<Node*> add = from->links;
+  int nf = static_cast<int>(add.size()), nt = static_cast<int>(to->links.size());
   if (nf > to->max - nt) {
     LinkSet* n = new_set(static_cast<int>((nf + nt) * 1.5));
     n->links = to->links;
     to = n;
   }
-  to->links.insert(to->links.end(), from->links.begin(), from->links.end());
+  to->links.insert(to->links.end(), add.begin(), add.end());
   return to;
 }
 

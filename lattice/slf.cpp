@@ -428,8 +428,8 @@ void write_one(std::string& out, const Lattice& lat, const SlfWriteOptions& opt,
     put_int(out, 'E', rank[l.end], opt.binary, "%-4d");
     if (opt.acoustic) put_float(out, 'a', to_base(lat.base, l.acoustic), opt.binary, "%-9.2f");
     if (opt.lm) {
-      if (lat.lmname.empty())
-        put_float(out, 'l', to_base(lat.base, l.lm), opt.binary, "%-8.2f");
+      if (lat.lmname.empty())  // "+ 0.0" as HTK's "+ wdpenalty": no "-0.00"
+        put_float(out, 'l', to_base(lat.base, l.lm + 0.0), opt.binary, "%-8.2f");
       else
         put_float(out, 'l', to_base(lat.base, l.lm), opt.binary, "%-7.3f");
     }
