@@ -37,6 +37,16 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
     total += nslots_[i];
   }
   tok_.assign(total, null_tok());
+  info_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const NetNode& nd = net.nodes[i];
+    info_[i] = NodeInfo{nd.first_link, nd.num_links, nd.kind == NetNode::Hmm, nd.tr0,
+                        nd.kind == NetNode::Word && (nd.pron || !nd.tag.empty()),
+                        nd.pron != nullptr, log_pron_prob(nd.pron) * pscale_};
+  }
+  hmm_of_.assign(n, nullptr);
+  for (int i = 0; i < n; ++i)
+    if (net.nodes[i].kind == NetNode::Hmm) hmm_of_[i] = &models.hmm(net.nodes[i].hmm);
   head_ = n;
   tail_ = n + 1;
   next_.assign(n + 2, -1);
@@ -138,7 +148,7 @@ int Decoder::new_align(int node, int state, double like, int frame, int prev) {
 // ---- the two passes ----
 
 void Decoder::step_hmm1(int node) {
-  const DecoderHmm& h = models_.hmm(net_.nodes[node].hmm);
+  const DecoderHmm& h = *hmm_of_[node];
   const int N = h.n;
   Tok* s = toks(node);
   Tok max = null_tok();
@@ -190,7 +200,7 @@ void Decoder::step_hmm1(int node) {
   if (ex.like > kLSmall) {
     double to_word = ex.like + wdlk_[node];
     if (to_word > word_max_.like) word_max_.like = to_word;
-    if (!net_.nodes[node].tr0 && opt_.models)
+    if (!info_[node].tr0 && opt_.models)
       ex.align = new_align(node, -1, ex.like - ex.lm * scale_, frame_, ex.align);
   } else {
     ex = null_tok();
@@ -199,7 +209,7 @@ void Decoder::step_hmm1(int node) {
 
 // A tee model's entry token reaches its exit in the same frame.
 void Decoder::step_hmm2(int node) {
-  const DecoderHmm& h = models_.hmm(net_.nodes[node].hmm);
+  const DecoderHmm& h = *hmm_of_[node];
   Tok* s = toks(node);
   Tok& ex = s[h.n - 1];
   double like = s[0].like + h.t(0, h.n - 1);
@@ -218,14 +228,14 @@ void Decoder::step_word1(int node) {
 }
 
 void Decoder::step_word2(int node) {
-  const NetNode& nd = net_.nodes[node];
+  const NodeInfo& nd = info_[node];
   Tok* s = toks(node);
   s[1] = s[0];
-  if (!nd.pron && nd.tag.empty()) return;
+  if (!nd.path) return;
   Tok& ex = s[1];
   if (nd.pron) {
     ex.like += wordpen_;
-    ex.like += log_pron_prob(nd.pron) * pscale_;
+    ex.like += nd.pron_like;
   }
   int depth = s[0].path >= 0 ? paths_[s[0].path].depth + 1 : 0;
   paths_.push_back(PathRec{s[0].path, node, frame_, ex.align, depth, ex.lm, ex.like});
@@ -242,15 +252,15 @@ void Decoder::enter(int node, const Tok& src) {
 }
 
 void Decoder::step2(int node) {
-  const NetNode& nd = net_.nodes[node];
-  if (nd.kind == NetNode::Word)
+  const NodeInfo& nd = info_[node];
+  if (!nd.hmm)
     step_word2(node);
   else if (nd.tr0)
     step_hmm2(node);
   Tok tok = toks(node)[exit_slot(node)];
-  if (nd.kind == NetNode::Word && tok.like < word_thresh_) tok = null_tok();
+  if (!nd.hmm && tok.like < word_thresh_) tok = null_tok();
   if (!(tok.like > gen_thresh_)) return;
-  const NetLink* l = net_.links_of(nd);
+  const NetLink* l = net_.links.data() + nd.first_link;
   for (int i = 0; i < nd.num_links; ++i) {
     Tok x = tok;
     x.like = tok.like + l[i].like * scale_;
@@ -320,7 +330,7 @@ void Decoder::process(const float* frame) {
   if (opt_.max_active > 0 && nact_ > opt_.max_active) prune_max_active();
   gen_max_ = word_max_ = null_tok();
   for (int n = next_[head_]; n != tail_; n = next_[n]) {
-    if (net_.nodes[n].kind == NetNode::Hmm)
+    if (info_[n].hmm)
       step_hmm1(n);
     else
       step_word1(n);

@@ -146,6 +146,16 @@ class Decoder {
   float scale_, wordpen_, pscale_;
 
   std::vector<int> tok_base_, nslots_;
+  std::vector<const DecoderHmm*> hmm_of_;  // per node, nullptr for word nodes
+  // What the passes read of each node, packed (NetNode also holds strings).
+  struct NodeInfo {
+    int first_link, num_links;
+    bool hmm, tr0;
+    bool path;        // a word end that records a word (pron or tag)
+    bool pron;
+    float pron_like;  // scaled log pronunciation probability
+  };
+  std::vector<NodeInfo> info_;
   std::vector<Tok> tok_;
   // Instance list: node ids, with head_ and tail_ sentinels after them.
   std::vector<int> next_, prev_;

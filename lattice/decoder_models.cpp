@@ -7,29 +7,36 @@ namespace ghtk {
 
 namespace {
 
-DecoderHmm compile_hmm(const HmmDef& def) {
+// One model's tables before they are packed into the arena.
+struct HmmTables {
+  std::vector<int> lo, hi, state;
+  std::vector<float> trans;
+};
+
+DecoderHmm compile_hmm(const HmmDef& def, HmmTables& tb) {
   DecoderHmm h;
   h.name = def.name;
   h.n = def.num_states;
-  h.trans = def.trans->logp;
-  h.state.assign(h.n, 0);
-  for (int j = 1; j + 1 < h.n; ++j) h.state[j] = def.states[j]->index;
-  h.lo.assign(h.n, 0);
-  h.hi.assign(h.n, 0);
   const int N = h.n;
+  tb.trans = def.trans->logp;
+  auto t = [&](int i, int j) { return tb.trans[i * N + j]; };
+  tb.state.assign(N, 0);
+  for (int j = 1; j + 1 < N; ++j) tb.state[j] = def.states[j]->index;
+  tb.lo.assign(N, 0);
+  tb.hi.assign(N, 0);
   // HTK's CreateSEIndex: the first and last state with a transition into
   // j; the entry state is not a predecessor of the exit (tee handled apart).
   for (int j = 1; j < N; ++j) {
     int lo = (j == N - 1) ? 1 : 0, hi = N - 2;
-    while (lo < N - 1 && !(h.t(lo, j) > LSMALL)) ++lo;
-    while (hi > 0 && !(h.t(hi, j) > LSMALL)) --hi;
+    while (lo < N - 1 && !(t(lo, j) > LSMALL)) ++lo;
+    while (hi > 0 && !(t(hi, j) > LSMALL)) --hi;
     if (lo > hi) lo = (j == N - 1) ? 1 : 0, hi = N - 2;
-    h.lo[j] = lo;
-    h.hi[j] = hi;
+    tb.lo[j] = lo;
+    tb.hi[j] = hi;
   }
-  h.tee = h.t(0, N - 1) > LSMALL;
+  h.tee = t(0, N - 1) > LSMALL;
   h.forward_only = true;
-  for (int j = 1; j < N - 1; ++j) h.forward_only = h.forward_only && h.hi[j] <= j;
+  for (int j = 1; j < N - 1; ++j) h.forward_only = h.forward_only && tb.hi[j] <= j;
   return h;
 }
 
@@ -48,9 +55,28 @@ typedef float Lanes __attribute__((vector_size(DecoderModels::kLanes * sizeof(fl
 DecoderModels::DecoderModels(const HmmSet& hs) : compiled_(hs) {
   parm_kind_ = hs.opts.parm_kind;
   std::map<const HmmDef*, int> index;
+  std::vector<size_t> offset;
   for (const HmmDef* def : hs.physical_hmms()) {
     index[def] = static_cast<int>(hmms_.size());
-    hmms_.push_back(compile_hmm(*def));
+    HmmTables tb;
+    hmms_.push_back(compile_hmm(*def, tb));
+    offset.push_back(arena_.size());
+    for (const auto* v : {&tb.lo, &tb.hi, &tb.state})
+      for (int x : *v) arena_.push_back(static_cast<uint32_t>(x));
+    for (float f : tb.trans) {
+      uint32_t w;
+      __builtin_memcpy(&w, &f, 4);
+      arena_.push_back(w);
+    }
+  }
+  // The arena is complete: point the models into it.
+  for (size_t i = 0; i < hmms_.size(); ++i) {
+    DecoderHmm& h = hmms_[i];
+    const uint32_t* base = arena_.data() + offset[i];
+    h.lo = reinterpret_cast<const int*>(base);
+    h.hi = h.lo + h.n;
+    h.state = h.hi + h.n;
+    h.trans = reinterpret_cast<const float*>(base + 3 * h.n);
   }
   for (const auto& name : hs.logical_names()) {
     const HmmDef* def = hs.find_logical(name);

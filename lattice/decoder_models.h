@@ -11,6 +11,7 @@
 // order. Other sets fall back to hmmdefs' CompiledHmmSet.
 #pragma once
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -24,11 +25,14 @@ namespace ghtk {
 struct DecoderHmm {
   std::string name;          // physical name (HTK prints it in alignments)
   int n = 0;                 // states, entry and exit included
-  std::vector<float> trans;  // n*n logs, 0-based HTK state i+1 -> j+1 at i*n+j
-  std::vector<int> state;    // dense state index of emitting state j (1..n-2), else 0
-  std::vector<int> lo, hi;   // for state j (1..n-1): predecessors lo[j]..hi[j]
   bool tee = false;          // entry->exit transition present
   bool forward_only = false; // no emitting state has a predecessor after it
+  // Into DecoderModels' arena, so that the models the decoder steps lie
+  // side by side in memory:
+  const float* trans = nullptr;  // n*n logs, HTK state i+1 -> j+1 at i*n+j (0-based)
+  const int* state = nullptr;    // dense state index of emitting state j (1..n-2)
+  const int* lo = nullptr;       // for state j (1..n-1): predecessors lo[j]..hi[j]
+  const int* hi = nullptr;
   float t(int i, int j) const { return trans[i * n + j]; }
 };
 
@@ -83,6 +87,7 @@ class DecoderModels {
 
   CompiledHmmSet compiled_;
   std::vector<DecoderHmm> hmms_;
+  std::vector<uint32_t> arena_;  // lo, hi, state (int) and trans (float) of each model
   std::unordered_map<std::string, int> logical_;
   ParmKind parm_kind_ = 0;
 
