@@ -193,9 +193,10 @@ int main(int argc, char** argv) {
     std::printf("  %d thread%s: %10.0f frames/s wall, %10.0f frames per CPU second\n", th,
                 th > 1 ? "s" : "", fps, cpu_fps);
   }
-  std::printf("HTK on the same loop task (run from %s/htk):\n"
-              "  HVite -C config -H %s/loop.mmf -w %s/loop.slf -S test.scp -i out.mlf %s/loop.dict "
-              "%s/loop.lst\n",
-              golden.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str());
+  std::printf("HTK on the same loop task, from a directory where corpus/ links to %s/corpus:\n"
+              "  HVite -C %s/htk/config -H %s/loop.mmf -w %s/loop.slf -S %s/htk/test.scp -i out.mlf "
+              "%s/loop.dict %s/loop.lst\n",
+              golden.c_str(), golden.c_str(), dir.c_str(), dir.c_str(), golden.c_str(), dir.c_str(),
+              dir.c_str());
   return 0;
 }
