@@ -14,15 +14,17 @@ namespace {
 // index of its start and end nodes in out.
 std::pair<int, int> splice(const Lattice& top, const Lattice& sub, Lattice& out, int depth) {
   if (depth > 32) raise(8253, "ExpandLattice: sub-lattice nesting too deep (recursive?)");
+  // As HTK: this level's own nodes first, then each sub-lattice's copy.
   std::vector<std::pair<int, int>> span(sub.nodes.size());
   for (size_t i = 0; i < sub.nodes.size(); ++i) {
+    if (sub.nodes[i].sublat) continue;
+    out.nodes.push_back(sub.nodes[i]);
+    int k = static_cast<int>(out.nodes.size()) - 1;
+    span[i] = {k, k};
+  }
+  for (size_t i = 0; i < sub.nodes.size(); ++i) {
     const SlfNode& n = sub.nodes[i];
-    if (!n.sublat) {
-      out.nodes.push_back(n);
-      int k = static_cast<int>(out.nodes.size()) - 1;
-      span[i] = {k, k};
-      continue;
-    }
+    if (!n.sublat) continue;
     const Lattice* s = top.find_sublattice(*n.sublat);
     if (!s) raise(8253, "ExpandLattice: SUBLAT " + *n.sublat + " not found");
     span[i] = splice(top, *s, out, depth + 1);

@@ -1,0 +1,63 @@
+// HBuild: build a word network from a word list (word loop) or flatten a
+// multi-level lattice (-x).
+#include "htkio/cmdline.h"
+#include "htkio/error.h"
+#include "htkio/strings.h"
+#include "lattice/hbuild.h"
+#include "lattice/wordnet.h"
+
+using namespace ghtk;
+
+int main(int argc, char** argv) {
+  ToolSpec spec{"HBuild",
+                "HBuild [options] wordList latFile",
+                {{'b', "", "", "binary lattice output", "ASCII"},
+                 {'m', "s", "s", "load matrix bigram from s (not supported)", "off"},
+                 {'n', "s", "s", "load back-off bigram from s (not supported)", "off"},
+                 {'s', "ss", "s1 s2", "s1/s2 are bigram start/end labels", "!ENTER !EXIT"},
+                 {'t', "ss", "s1 s2", "bracket word-loop/pair with s1 s2", "off"},
+                 {'u', "s", "s", "set unknown symbol to s", "!NULL"},
+                 {'w', "s", "s", "load word-pair grammar from s (not supported)", "off"},
+                 {'x', "s", "s", "load multi-level lattice from s", "off"},
+                 {'z', "", "", "ignore ngrams with unknown symbol", "off"},
+                 standard_option('T')},
+                3019, ""};
+  return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
+    int kinds = a.has('m') + a.has('n') + a.has('w') + a.has('x');
+    if (kinds > 1) raise(3019, "HBuild: Can only specifiy one of -m, -n, -w, -x");
+    for (char c : {'m', 'n', 'w'})
+      if (a.has(c)) raise(3001, strf("HBuild: -%c (bigram and word-pair grammars) is not supported", c));
+    if (a.positional().size() < 1) raise(3019, "HBuild: Word List file name expected");
+    if (a.positional().size() < 2) raise(3019, "HBuild: output lattice file name expected");
+    Dictionary words;
+    try {
+      words = Dictionary::load(a.positional()[0]);
+    } catch (HtkError& e) {
+      e.wrap(3013, "HBuild: ReadDict failed");
+      throw;
+    }
+    Lattice lat;
+    if (a.has('x')) {
+      Lattice in;
+      try {
+        in = read_slf(a.str('x'));
+      } catch (HtkError& e) {
+        e.wrap(3010, "LoadLattice : ReadLattice failed");
+        throw;
+      }
+      for (const auto& w : network_words(in))
+        if (!words.find(w)) raise(8251, "ReadLattice: Word " + w + " not in dict");
+      lat = expand_sublattices(in);
+    } else {
+      std::optional<std::pair<std::string, std::string>> bracket;
+      if (a.has('t')) bracket = std::make_pair(a.str('t', 0), a.str('t', 1));
+      lat = build_word_loop(words, bracket);
+    }
+    SlfWriteOptions w;
+    w.lm = true;
+    w.binary = a.has('b');
+    if (a.trace() & 1) r.printf("Saving lattice to file %s\n", a.positional()[1].c_str());
+    write_slf(a.positional()[1], lat, w);
+    return 0;
+  });
+}
