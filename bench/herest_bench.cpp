@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
       int s = p.ergodic ? static_cast<int>(u01(rng) * p.n) : 0;
       for (;;) {
         // Grasps last ~0.4-1 s as in the paper's demonstrations.
-        const int dur = p.ergodic ? 3 + static_cast<int>(u01(rng) * 6) : 5 + static_cast<int>(u01(rng) * 8);
+        const int dur = p.ergodic ? 4 + static_cast<int>(u01(rng) * 8) : 10 + static_cast<int>(u01(rng) * 14);
         for (int f = 0; f < dur; ++f)
           for (int k = 0; k < kDim; ++k)
             frames.push_back(static_cast<float>(p.mean[s * kDim + k] + sd * gauss(rng)));
