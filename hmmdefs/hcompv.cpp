@@ -12,22 +12,35 @@ namespace ghtk {
 
 void GlobalStats::add(const float* x) {
   ++n_;
-  for (size_t i = 0; i < sum_.size(); ++i) {
+  float* sq = sq_.data();
+  for (int i = 0; i < dim_; ++i) {
     const float v = x[i];
     sum_[i] += v;
-    sq_[i] += v * v;
+    if (!full_) {
+      sq[i] += v * v;
+    } else {
+      for (int j = 0; j < i; ++j) sq[i * (i + 1) / 2 + j] += v * x[j];
+      sq[i * (i + 1) / 2 + i] += v * v;
+    }
   }
 }
 
-void GlobalStats::finish(float min_var, std::vector<float>& mean, std::vector<float>& var) const {
+void GlobalStats::finish(float min_var, std::vector<float>& mean, std::vector<float>& cov) const {
   if (n_ < 2) raise(2021, strf("CalcCovs: Only %ld speech frames accumulated", n_));
   const float n = float(n_);
-  mean.resize(sum_.size());
-  var.resize(sum_.size());
-  for (size_t i = 0; i < sum_.size(); ++i) mean[i] = sum_[i] / n;
-  for (size_t i = 0; i < sum_.size(); ++i) {
-    const float v = sq_[i] / n - mean[i] * mean[i];
-    var[i] = v > min_var ? v : min_var;
+  mean.resize(dim_);
+  cov.resize(sq_.size());
+  for (int i = 0; i < dim_; ++i) mean[i] = sum_[i] / n;
+  for (int i = 0; i < dim_; ++i) {
+    if (!full_) {
+      const float v = sq_[i] / n - mean[i] * mean[i];
+      cov[i] = v > min_var ? v : min_var;
+      continue;
+    }
+    for (int j = 0; j <= i; ++j) {
+      const float v = sq_[i * (i + 1) / 2 + j] / n - mean[i] * mean[j];
+      cov[i * (i + 1) / 2 + j] = (i != j || v > min_var) ? v : min_var;
+    }
   }
 }
 
@@ -57,34 +70,64 @@ void run_hcompv(const HCompVJob& job, Reporter& rep) {
     rep.flush();
   }
   const int dim = hs.opts.vec_size;
-  GlobalStats stats(dim);
+  const std::vector<int>& sw = hs.opts.swidth;
+  const std::vector<int> off = stream_offsets(sw);
+  const int S = int(sw.size());
+  // A stream with any FULLC Gaussian gets a full covariance.
+  std::vector<GlobalStats> stats;
+  for (int s = 0; s < S; ++s) {
+    bool full = false;
+    for (int j = 1; j + 1 < hmm.num_states; ++j)
+      for (const MixtureElem& me : hmm.state(j).streams[s].mix)
+        full = full || me.pdf->ckind == CovKind::Full;
+    stats.emplace_back(sw[s], full);
+  }
   SegmentSource src{job.config, job.labels, job.label};
   DataCheck check{hs.opts.parm_kind, dim, job.model_file, 2050, true};
   for (const std::string& f : job.data_files)
     visit_segments(
         f, src, check, [](const SegmentSpan&) { return true; },
         [&](const float* rows, int n) {
-          for (int t = 0; t < n; ++t) stats.add(rows + size_t(t) * dim);
+          for (int t = 0; t < n; ++t)
+            for (int s = 0; s < S; ++s) stats[s].add(rows + size_t(t) * dim + off[s]);
         });
-  std::vector<float> mean, var;
-  stats.finish(job.min_var, mean, var);
+  std::vector<std::vector<float>> mean(S), cov(S), inv(S);
+  std::vector<float> floor_base;  // the variances the floors scale
+  for (int s = 0; s < S; ++s) {
+    stats[s].finish(job.min_var, mean[s], cov[s]);
+    if (stats[s].full()) {
+      TriMat t;
+      t.n = sw[s];
+      t.v = cov[s];
+      cov_invert(t);
+      inv[s] = t.v;
+      for (int k = 0; k < sw[s]; ++k) floor_base.push_back(cov[s][k * (k + 1) / 2 + k]);
+    } else {
+      floor_base.insert(floor_base.end(), cov[s].begin(), cov[s].end());
+    }
+  }
   if (rep.tracing(1)) {
-    rep.printf("%ld speech frames accumulated\n", stats.count());
+    rep.printf("%ld speech frames accumulated\n", stats[0].count());
     rep.printf("Updating HMM %sCovariances\n", job.update_means ? "Means and " : "");
   }
-  const std::vector<int> off = stream_offsets(hs.opts.swidth);
   for (int j = 1; j + 1 < hmm.num_states; ++j)
-    for (size_t s = 0; s < hmm.state(j).streams.size(); ++s)
+    for (int s = 0; s < S; ++s)
       for (MixtureElem& me : hmm.state(j).streams[s].mix) {
-        const int w = hs.opts.swidth[s];
-        if (job.update_means)
-          me.pdf->mean->v.assign(mean.begin() + off[s], mean.begin() + off[s] + w);
-        me.pdf->var->v.assign(var.begin() + off[s], var.begin() + off[s] + w);
+        MixPdf& mp = *me.pdf;
+        if (job.update_means) mp.mean->v = mean[s];
+        if (mp.ckind == CovKind::Full) {
+          mp.inv->v = inv[s];
+        } else if (stats[s].full()) {
+          // HTK copies the diagonal of the inverse here.
+          for (int k = 0; k < sw[s]; ++k) mp.var->v[k] = inv[s][k * (k + 1) / 2 + k];
+        } else {
+          mp.var->v = cov[s];
+        }
       }
   for (int j = 1; j + 1 < hmm.num_states; ++j)
     for (StreamElem& se : hmm.state(j).streams)
       for (MixtureElem& me : se.mix)
-        if (me.weight > MINMIX) fix_diag_gconst(*me.pdf);
+        if (me.weight > MINMIX) fix_mix_gconst(*me.pdf);
   if (!job.out_name.empty()) rename_hmm(hs, hmm, job.out_name);
   save_hmm_set(hs, job.out_dir, "", "", job.binary, m.mcfg);
   if (rep.tracing(1))
@@ -92,7 +135,7 @@ void run_hcompv(const HCompVJob& job, Reporter& rep) {
                job.out_dir.empty() ? "./" : job.out_dir.c_str());
   if (job.floor_scale > 0.0f) {
     const std::string path = join_path(job.out_dir, "vFloors");
-    write_file_atomic(path, format_var_floors(var, hs.opts.swidth, job.floor_scale), 2011);
+    write_file_atomic(path, format_var_floors(floor_base, sw, job.floor_scale), 2011);
     if (rep.tracing(1)) rep.printf("Var floor macros output to file %s\n", path.c_str());
   }
 }

@@ -13,17 +13,23 @@
 
 namespace ghtk {
 
-// Running single-precision sums over frames of dimension dim.
+// Running single-precision sums over frames of dimension dim: per
+// component, or (full) the packed lower triangle of the products.
 class GlobalStats {
  public:
-  explicit GlobalStats(int dim) : sum_(dim, 0.0f), sq_(dim, 0.0f) {}
+  explicit GlobalStats(int dim, bool full = false)
+      : dim_(dim), full_(full), sum_(dim, 0.0f), sq_(full ? dim * (dim + 1) / 2 : dim, 0.0f) {}
   void add(const float* x);
   long count() const { return n_; }
-  // mean = sum/n; var = sq/n - mean^2, raised to min_var, all in float.
+  bool full() const { return full_; }
+  // mean = sum/n; cov = sq/n - mean mean', diagonal raised to min_var, all
+  // in float; cov is the variance vector or the packed lower triangle.
   // HtkError 2021 with fewer than 2 frames.
-  void finish(float min_var, std::vector<float>& mean, std::vector<float>& var) const;
+  void finish(float min_var, std::vector<float>& mean, std::vector<float>& cov) const;
 
  private:
+  int dim_;
+  bool full_;
   std::vector<float> sum_, sq_;
   long n_ = 0;
 };

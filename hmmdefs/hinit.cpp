@@ -78,14 +78,25 @@ class HInitEstimator {
       for (int s = 0; s < S; ++s) {
         StreamElem& se = stream(j, s);
         const std::vector<const float*>& items = frames[j][s];
-        const std::vector<Cluster> cl = flat_cluster(items, swidth_[s], se.num_mix(), o_.cluster);
+        const CovKind ck = se.mix[0].pdf->ckind;
+        const std::vector<Cluster> cl =
+            flat_cluster(items, swidth_[s], se.num_mix(), o_.cluster, ck == CovKind::Full);
         for (int m = 0; m < se.num_mix(); ++m) {
           MixPdf& mp = *se.mix[m].pdf;
+          if (mp.ckind != ck) raise(2123, "UniformSegment: different covkind within a mix");
           if (o_.update & UpMixes) se.mix[m].weight = float(cl[m].size) / float(items.size());
           if (o_.update & UpMeans) mp.mean->v = cl[m].mean;
-          if (o_.update & UpVars)
+          if (!(o_.update & UpVars)) continue;
+          const std::vector<float>& floor = floors_[s];
+          if (ck == CovKind::Full) {
+            // HTK copies the cluster's inverse covariance and floors its diagonal.
+            mp.inv->v = cl[m].inv;
             for (int k = 0; k < swidth_[s]; ++k)
-              mp.var->v[k] = cl[m].var[k] < floors_[s][k] ? floors_[s][k] : cl[m].var[k];
+              if (mp.inv->at(k, k) < floor[k]) mp.inv->at(k, k) = floor[k];
+          } else {
+            for (int k = 0; k < swidth_[s]; ++k)
+              mp.var->v[k] = cl[m].var[k] < floor[k] ? floor[k] : cl[m].var[k];
+          }
         }
       }
     fix_model_gconsts();
@@ -95,7 +106,7 @@ class HInitEstimator {
     for (int j = 1; j + 1 < N_; ++j)
       for (StreamElem& se : hmm_.state(j).streams)
         for (MixtureElem& me : se.mix)
-          if (me.weight > MINMIX) fix_diag_gconst(*me.pdf);
+          if (me.weight > MINMIX) fix_mix_gconst(*me.pdf);
   }
 
   void count(int seg, const Alignment& al) {
@@ -114,15 +125,21 @@ class HInitEstimator {
           }
           const MixPdf& mp = *se.mix[m].pdf;
           VecAcc& ma = acc_.mean(*mp.mean);
-          VecAcc& va = acc_.var(*mp.var);
+          VecAcc& va = acc_.var(mp);
           ma.occ += 1.0f;
           va.occ += 1.0f;
           const float* v = segs_.frame(seg, t) + offsets_[s];
           const float* mean = mp.mean->v.data();
+          const bool full = mp.ckind == CovKind::Full;
           for (int k = 0; k < swidth_[s]; ++k) {
             const float x = v[k] - mean[k];
             ma.sum[k] += x;
-            if (o_.update & UpVars) va.sum[k] += x * x;
+            if (!(o_.update & UpVars)) continue;
+            if (!full) {
+              va.sum[k] += x * x;
+            } else {
+              for (int l = 0; l <= k; ++l) va.sum[k * (k + 1) / 2 + l] += x * (v[l] - mean[l]);
+            }
           }
         }
       if (o_.update & UpTrans) {
@@ -138,7 +155,7 @@ class HInitEstimator {
   }
 
   void update() {
-    std::unordered_map<const ParamVec*, bool> done;
+    std::unordered_map<const void*, bool> done;
     const VecAcc* last_mean = nullptr;   // as HTK: the mean handled last
     std::vector<float> old_mean;
     for (int j = 1; j + 1 < N_; ++j)
@@ -154,9 +171,9 @@ class HInitEstimator {
             last_mean = &ma;
             done[mp.mean.get()] = true;
           }
-          if (!done[mp.var.get()]) {
+          if (!done[cov_key(mp)]) {
             if (o_.update & UpVars) update_var(j, s, m, mp, last_mean->sum);
-            done[mp.var.get()] = true;
+            done[cov_key(mp)] = true;
           }
         }
       }
@@ -187,15 +204,28 @@ class HInitEstimator {
   }
 
   void update_var(int j, int s, int m, MixPdf& mp, const std::vector<float>& old_mean) {
-    const VecAcc& va = acc_.var(*mp.var);
+    const VecAcc& va = acc_.var(mp);
     if (va.occ == 0.0f)
       raise(2127, strf("UpVars: zero occ i=%d/s=%d/m=%d", j + 1, s + 1, m + 1));
-    const bool shared = var_uses_[mp.var.get()] > 1;
+    const bool shared = var_uses_[cov_key(mp)] > 1;
     const std::vector<float>& floor = floors_[s];
-    std::vector<float>& var = mp.var->v;
     const std::vector<float>& mean = mp.mean->v;
-    for (size_t k = 0; k < var.size(); ++k) {
-      const float x = shared ? 0.0f : mean[k] - old_mean[k];
+    const int n = mp.mean->size();
+    auto diff = [&](int k) { return shared ? 0.0f : mean[k] - old_mean[k]; };
+    if (mp.ckind == CovKind::Full) {
+      TriMat& c = *mp.inv;
+      for (int k = 0; k < n; ++k) {
+        const float x = diff(k);
+        for (int l = 0; l < k; ++l) c.at(k, l) = va.sum[k * (k + 1) / 2 + l] / va.occ - x * diff(l);
+        const float z = va.sum[k * (k + 1) / 2 + k] / va.occ - x * x;
+        c.at(k, k) = z < floor[k] ? floor[k] : z;
+      }
+      fix_full_gconst(mp, cov_invert(c));
+      return;
+    }
+    std::vector<float>& var = mp.var->v;
+    for (int k = 0; k < n; ++k) {
+      const float x = diff(k);
       const float z = va.sum[k] / va.occ - x * x;
       var[k] = z < floor[k] ? floor[k] : z;
     }
@@ -210,7 +240,7 @@ class HInitEstimator {
   const int N_;
   std::vector<int> swidth_, offsets_;
   std::vector<std::vector<float>> floors_;
-  std::unordered_map<const ParamVec*, int> var_uses_;
+  std::unordered_map<const void*, int> var_uses_;
   ModelAccs acc_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "hmmdefs/hinit_outp.h"
 #include "htkio/error.h"
 #include "htkio/strings.h"
 
@@ -10,8 +11,9 @@ namespace {
 
 class FlatClusterer {
  public:
-  FlatClusterer(const std::vector<const float*>& items, int dim, int nc, const ClusterOptions& o)
-      : items_(items), dim_(dim), opt_(o), cl_(nc), map_(items.size(), 0) {
+  FlatClusterer(const std::vector<const float*>& items, int dim, int nc, const ClusterOptions& o,
+                bool full)
+      : items_(items), dim_(dim), opt_(o), full_(full), cl_(nc), map_(items.size(), 0) {
     for (Cluster& c : cl_) c.mean.assign(dim, 0.0f);
     cl_[0].size = int(items.size());
     cl_[0].ave_cost = 1.0f;
@@ -130,11 +132,28 @@ class FlatClusterer {
     }
     c.var.resize(dim_);
     for (int j = 0; j < dim_; ++j) c.var[j] = float(sq[j] / double(c.size));
+    if (!full_) return;
+    std::vector<double> xs(size_t(dim_) * (dim_ + 1) / 2, 0.0);
+    for (size_t i = 0; i < items_.size(); ++i) {
+      if (map_[i] != n) continue;
+      for (int j = 0; j < dim_; ++j)
+        for (int k = 0; k <= j; ++k) {
+          const double x = float(items_[i][j] - c.mean[j]), y = float(items_[i][k] - c.mean[k]);
+          xs[j * (j + 1) / 2 + k] += x * y;
+        }
+    }
+    TriMat t;
+    t.n = dim_;
+    t.v.resize(xs.size());
+    for (size_t k = 0; k < xs.size(); ++k) t.v[k] = float(xs[k] / double(c.size));
+    cov_invert(t);
+    c.inv = t.v;
   }
 
   const std::vector<const float*>& items_;
   int dim_;
   ClusterOptions opt_;
+  bool full_;
   std::vector<Cluster> cl_;
   std::vector<int> map_;
   int cur_ = 1;
@@ -143,10 +162,10 @@ class FlatClusterer {
 }  // namespace
 
 std::vector<Cluster> flat_cluster(const std::vector<const float*>& items, int dim, int nc,
-                                  const ClusterOptions& opt) {
+                                  const ClusterOptions& opt, bool full) {
   if (int(items.size()) < nc)
     raise(7120, strf("InitClustering: only %d items for %d clusters", int(items.size()), nc));
-  return FlatClusterer(items, dim, nc, opt).run();
+  return FlatClusterer(items, dim, nc, opt, full).run();
 }
 
 }  // namespace ghtk

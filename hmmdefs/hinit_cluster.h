@@ -19,13 +19,15 @@ struct Cluster {
   int size = 0;
   std::vector<float> mean;
   std::vector<float> var;   // diagonal covariance about the mean
+  std::vector<float> inv;   // full: inverse covariance, packed lower triangle
   float ave_cost = 0.0f;
 };
 
-// Clusters `items` (each a pointer to dim floats) into nc clusters.
+// Clusters `items` (each a pointer to dim floats) into nc clusters; with
+// full, each cluster also gets its inverse full covariance (HTK FULLC).
 // Throws HtkError 7120 when there are fewer items than clusters or a
 // cluster cannot be filled.
 std::vector<Cluster> flat_cluster(const std::vector<const float*>& items, int dim, int nc,
-                                  const ClusterOptions& opt = {});
+                                  const ClusterOptions& opt = {}, bool full = false);
 
 }  // namespace ghtk

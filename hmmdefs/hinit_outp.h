@@ -13,13 +13,37 @@ namespace ghtk {
 
 // log N(x; mean, diag var) as HTK's DOutP: float sum from gConst.
 float diag_logp(const MixPdf& mp, const float* x);
+// log N(x; mean, inverse covariance) as HTK's FOutP (off-diagonal terms
+// first, doubled, then gConst and the diagonal).
+float full_logp(const MixPdf& mp, const float* x);
+// HTK's MOutP for the kinds supported here (DIAGC, FULLC).
+float mix_logp(const MixPdf& mp, const float* x);
+
+// HTK's CovInvert: replaces the covariance c by its inverse (Choleski in
+// double) and returns log det(c), summed in float as HTK. HtkError 5220
+// when c is not positive definite.
+float cov_invert(TriMat& c);
+// HTK's CovDet: log det(c) of a positive definite c.
+float cov_det(const TriMat& c);
+// gConst of a FULLC Gaussian from the log determinant of its covariance.
+void fix_full_gconst(MixPdf& mp, float ldet);
+// FixDiagGConst or, for FULLC, gConst from -CovDet(inverse), as HTK's
+// FixGConsts.
+void fix_mix_gconst(MixPdf& mp);
+
+// The object that holds a Gaussian's covariance: its variance vector or,
+// for FULLC, its inverse covariance matrix (the key for tying).
+inline const void* cov_key(const MixPdf& mp) {
+  return mp.ckind == CovKind::Full ? static_cast<const void*>(mp.inv.get())
+                                   : static_cast<const void*>(mp.var.get());
+}
 
 // HTK's FixDiagGConst: gConst = n log(2 pi) + sum log var, each log
 // taken in double, rounded to float and added to a float sum.
 void fix_diag_gconst(MixPdf& mp);
-// FixDiagGConst for every Gaussian of the set used with weight > MINMIX
+// fix_mix_gconst for every Gaussian of the set used with weight > MINMIX
 // (HTK's FixAllGConsts), each once.
-void fix_all_diag_gconsts(HmmSet& hs);
+void fix_all_mix_gconsts(HmmSet& hs);
 
 // HTK's OutP for a state: one stream without weights -> the stream's
 // value; else the weighted sum over streams. A stream with one mixture
@@ -31,7 +55,7 @@ float state_logp(const StateInfo& st, const std::vector<int>& swidth, const floa
 std::vector<int> stream_offsets(const std::vector<int>& swidth);
 
 // Throws HtkError(code, "<where>: bad cov kind ...") unless every Gaussian
-// of the model is diagonal: the trainers here support DIAGC only.
-void require_diagonal(const HmmDef& hmm, int code, const char* where);
+// of the model is DIAGC or FULLC, the kinds the trainers here support.
+void require_diag_or_full(const HmmDef& hmm, int code, const char* where);
 
 }  // namespace ghtk

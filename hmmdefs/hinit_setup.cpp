@@ -41,14 +41,14 @@ std::vector<std::vector<float>> variance_floors(const HmmSet& hs, float min_var)
   return floors;
 }
 
-std::unordered_map<const ParamVec*, int> variance_uses(const HmmSet& hs) {
-  std::unordered_map<const ParamVec*, int> uses;
+std::unordered_map<const void*, int> variance_uses(const HmmSet& hs) {
+  std::unordered_map<const void*, int> uses;
   std::unordered_set<const MixPdf*> seen;
   for (const HmmDef* h : hs.physical_hmms())
     for (int i = 1; i + 1 < h->num_states; ++i)
       for (const StreamElem& se : h->state(i).streams)
         for (const MixtureElem& me : se.mix)
-          if (me.pdf->var && seen.insert(me.pdf.get()).second) ++uses[me.pdf->var.get()];
+          if (cov_key(*me.pdf) && seen.insert(me.pdf.get()).second) ++uses[cov_key(*me.pdf)];
   return uses;
 }
 
@@ -86,7 +86,8 @@ ModelAccs::ModelAccs(HmmDef& hmm, const std::vector<int>& swidth) {
       wt_[&se].sum.assign(se.num_mix(), 0.0f);
       for (MixtureElem& me : se.mix) {
         mu_[me.pdf->mean.get()].sum.assign(swidth[s], 0.0f);
-        va_[me.pdf->var.get()].sum.assign(swidth[s], 0.0f);
+        const int w = swidth[s];
+        va_[cov_key(*me.pdf)].sum.assign(me.pdf->ckind == CovKind::Full ? w * (w + 1) / 2 : w, 0.0f);
       }
     }
   tran.assign(size_t(N) * N, 0.0f);
@@ -144,7 +145,7 @@ LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where,
     raise(code, strf("%s: only continuous-density models are supported", where));
   m.hmm = m.hs.find_physical(strip_extension(base_name(job.model_file)));
   if (!m.hmm) raise(code, strf("%s: cannot find hmm %s in hset", where, job.model_file.c_str()));
-  require_diagonal(*m.hmm, code, where);
+  require_diag_or_full(*m.hmm, code, where);
   return m;
 }
 

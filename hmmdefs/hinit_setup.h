@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hmmdefs/hinit_outp.h"
 #include "hmmdefs/hmmset.h"
 #include "hmmdefs/mmf.h"
 #include "hmmdefs/segments.h"
@@ -37,7 +38,7 @@ struct LoadedModel {
 };
 
 // Loads job.model_file after the -H files and checks it is a continuous
-// density model with diagonal covariances (HtkError `code` otherwise,
+// density model with DIAGC or FULLC Gaussians (HtkError `code` otherwise,
 // naming `where`).
 LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where, Reporter& rep);
 
@@ -57,9 +58,10 @@ unsigned parse_init_update_flags(const std::string& s, int code);
 // component. Returned 0-based by stream.
 std::vector<std::vector<float>> variance_floors(const HmmSet& hs, float min_var);
 
-// How many distinct Gaussians refer to each variance vector: a variance
-// used more than once is tied, and its update skips the mean correction.
-std::unordered_map<const ParamVec*, int> variance_uses(const HmmSet& hs);
+// How many distinct Gaussians refer to each covariance (see cov_key): a
+// covariance used more than once is tied, and its update skips the mean
+// correction.
+std::unordered_map<const void*, int> variance_uses(const HmmSet& hs);
 
 // HTK's PrintHMMProfile block (" States   :   2  3 ... (width)" ...).
 std::string hmm_profile(const HmmSet& hs, const HmmDef& hmm);
@@ -79,12 +81,14 @@ class ModelAccs {
   void zero();
   VecAcc& weights(const StreamElem& se) { return wt_[&se]; }
   VecAcc& mean(const ParamVec& v) { return mu_[&v]; }
-  VecAcc& var(const ParamVec& v) { return va_[&v]; }
+  // Diagonal: per component; FULLC: the packed lower triangle.
+  VecAcc& var(const MixPdf& mp) { return va_[cov_key(mp)]; }
   std::vector<float> tran, occ;  // transition counts N x N, state occupations N
 
  private:
   std::unordered_map<const StreamElem*, VecAcc> wt_;
-  std::unordered_map<const ParamVec*, VecAcc> mu_, va_;
+  std::unordered_map<const ParamVec*, VecAcc> mu_;
+  std::unordered_map<const void*, VecAcc> va_;
 };
 
 // Sets the transitions of rows 0..N-2 from counts: p(i,j) = tran(i,j) /

@@ -98,7 +98,7 @@ class HRestEstimator {
             for (int m = 0; m < se.num_mix(); ++m) {
               const float w = se.mix[m].weight;
               if (w > MINMIX) {
-                const float lx = diag_logp(*se.mix[m].pdf, x + offsets_[s]);
+                const float lx = mix_logp(*se.mix[m].pdf, x + offsets_[s]);
                 M(j, t, s, m) = lx;
                 sp = float(log_add(sp, std::log(double(w)) + lx));
               } else {
@@ -112,7 +112,7 @@ class HRestEstimator {
         } else if (S_ > 1) {
           float prob = 0.0f;
           for (int s = 0; s < S_; ++s) {
-            const float sp = diag_logp(*si.streams[s].mix[0].pdf, x + offsets_[s]);
+            const float sp = mix_logp(*si.streams[s].mix[0].pdf, x + offsets_[s]);
             SP(j, t, s) = sp;
             prob += sp;
           }
@@ -233,7 +233,8 @@ class HRestEstimator {
       if (me.weight <= MINMIX) continue;
       const MixPdf& mp = *me.pdf;
       VecAcc& ma = acc_.mean(*mp.mean);
-      VecAcc& va = acc_.var(*mp.var);
+      VecAcc& va = acc_.var(mp);
+      const bool full = mp.ckind == CovKind::Full;
       const float w = float(std::log(double(me.weight)));
       const float* mean = mp.mean->v.data();
       for (int t = 0; t < T_; ++t) {
@@ -271,7 +272,13 @@ class HRestEstimator {
         }
         if (o_.update & UpVars) {
           va.occ = float(va.occ + y);
-          for (int k = 0; k < width; ++k) va.sum[k] = float(va.sum[k] + (zot_[k] * zot_[k]) * y);
+          if (!full) {
+            for (int k = 0; k < width; ++k) va.sum[k] = float(va.sum[k] + (zot_[k] * zot_[k]) * y);
+          } else {
+            float* tri = va.sum.data();
+            for (int k = 0; k < width; ++k)
+              for (int l = 0; l <= k; ++l, ++tri) *tri = float(*tri + (zot_[k] * zot_[l]) * y);
+          }
         }
       }
     }
@@ -284,7 +291,7 @@ class HRestEstimator {
     if (o_.update & (UpMeans | UpVars | UpMixes))
       for (int j = 1; j + 1 < N_; ++j)
         for (int s = 0; s < S_; ++s) update_stream(j, s);
-    if (o_.update & UpVars) fix_all_diag_gconsts(hs_);
+    if (o_.update & UpVars) fix_all_mix_gconsts(hs_);
   }
 
   void update_stream(int j, int s) {
@@ -327,9 +334,23 @@ class HRestEstimator {
   // False when a variance falls below VDEFUNCT (HTK leaves the components
   // before it updated).
   bool update_var(MixPdf& mp, int s, const std::vector<float>& old_mean) {
-    const VecAcc& va = acc_.var(*mp.var);
+    const VecAcc& va = acc_.var(mp);
     if (va.occ == 0.0f) raise(2222, "RestCoVar: Zero variance occupation count");
-    const bool shared = var_uses_[mp.var.get()] > 1;
+    const bool shared = var_uses_[cov_key(mp)] > 1;
+    if (mp.ckind == CovKind::Full) {
+      // RestCoVar's full case: no VDEFUNCT test, the diagonal floored.
+      const int n = mp.mean->size();
+      TriMat& c = *mp.inv;
+      auto diff = [&](int k) { return shared ? 0.0f : mp.mean->v[k] - old_mean[k]; };
+      for (int k = 0; k < n; ++k) {
+        const float dk = diff(k);
+        for (int l = 0; l < k; ++l) c.at(k, l) = va.sum[k * (k + 1) / 2 + l] / va.occ - dk * diff(l);
+        const float z = va.sum[k * (k + 1) / 2 + k] / va.occ - dk * dk;
+        c.at(k, k) = z < floors_[s][k] ? floors_[s][k] : z;
+      }
+      fix_full_gconst(mp, cov_invert(c));
+      return true;
+    }
     const std::vector<float>& mean = mp.mean->v;
     std::vector<float>& var = mp.var->v;
     for (size_t k = 0; k < var.size(); ++k) {
@@ -368,7 +389,7 @@ class HRestEstimator {
   const int N_, S_;
   std::vector<int> swidth_, offsets_;
   std::vector<std::vector<float>> floors_;
-  std::unordered_map<const ParamVec*, int> var_uses_;
+  std::unordered_map<const void*, int> var_uses_;
   int max_mix_ = 1;
   int T_ = 0;
   std::vector<double> alpha_, beta_;

@@ -67,7 +67,7 @@ void ViterbiAligner::align(const SegmentStore& store, int seg, Alignment& out) {
       float best_p = float(LZERO);
       int best_m = -1;
       for (int m = 0; m < se.num_mix(); ++m) {
-        const float p = diag_logp(*se.mix[m].pdf, v);
+        const float p = mix_logp(*se.mix[m].pdf, v);
         if (p > best_p) { best_p = p; best_m = m; }
       }
       if (best_m < 0) raise(2125, "FindBestMixes: no best mix");

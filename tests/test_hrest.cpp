@@ -89,15 +89,30 @@ TEST(HRestErrors, SegmentsModelAndOptions) {
   expect_tool_failure("HRest -C config -i 0 -M err hmm1/B data/f01.usr", "ERROR [+");
 }
 
-TEST(HRestInitCorpus, TwoStreamChainHCompVHInitHRest) {
+namespace {
+
+// Runs lines first..first+2 of commands.txt (HCompV, HInit, HRest writing
+// into <prefix>0..2) and compares logs and models with HTK's.
+void expect_chain_matches_htk(int first, const std::string& prefix,
+                              const std::vector<std::string>& files) {
   TempDir d;
   copy_tree(init_data("input"), d.path());
   const std::vector<std::string> cmds = command_lines(init_data("commands.txt"));
-  for (int i = 12; i < 15; ++i) {
-    std::filesystem::create_directories(d / ("ms" + std::to_string(i - 12)));
+  for (int i = first; i < first + 3; ++i) {
+    std::filesystem::create_directories(d / (prefix + std::to_string(i - first)));
     const RunResult r = run_line(cmds[i], d.path());
     ASSERT_EQ(r.status, 0) << cmds[i] << "\n" << r.err;
     EXPECT_EQ(r.out, slurp(init_data("htk/logs/cmd" + std::to_string(i + 1) + ".log"))) << cmds[i];
   }
-  expect_same_files(d.path(), init_data("htk"), {"ms0/ms3", "ms0/vFloors", "ms1/ms3", "ms2/ms3"});
+  expect_same_files(d.path(), init_data("htk"), files);
+}
+
+}  // namespace
+
+TEST(HRestInitCorpus, TwoStreamChainHCompVHInitHRest) {
+  expect_chain_matches_htk(12, "ms", {"ms0/ms3", "ms0/vFloors", "ms1/ms3", "ms2/ms3"});
+}
+
+TEST(HRestInitCorpus, FullCovarianceChainHCompVHInitHRest) {
+  expect_chain_matches_htk(15, "fc", {"fc0/fc3", "fc0/vFloors", "fc1/fc3", "fc2/fc3"});
 }
