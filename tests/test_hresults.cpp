@@ -280,3 +280,49 @@ TEST(HResultsAlign, NullClassIsFree) {
   Alignment ins_only({}, {1, 2}, 9, true);
   EXPECT_EQ(ins_only.counts().ins, 2);
 }
+
+TEST(HResults, AuxLevelsFromConfigLikeHtk) {
+  TempDir d;
+  spit(d / "ref.mlf",
+       "#!MLF!#\n\"*/a.lab\"\n0 1 s1 W1\n1 2 s2\n2 3 s3 W2\n.\n\"*/b.lab\"\n0 1 s1 W3\n.\n");
+  spit(d / "hyp.mlf", "#!MLF!#\n\"*/a.rec\"\n0 1 x W1\n1 3 y W3\n.\n\"*/b.rec\"\n0 1 s1 W1\n.\n");
+  spit(d / "list", "W1\nW2\nW3\ns1\n");
+  spit(d / "cfg", "REFLEVEL=1\nTESTLEVEL=1\n");
+  expect_like_htk("-C cfg -I ref.mlf list hyp.mlf", d.path(),
+                  R"(====================== HTK Results Analysis =======================
+  Date: Sun Dec 13 10:53:57 2026
+  Ref : ref.mlf
+  Rec : hyp.mlf
+------------------------ Overall Results --------------------------
+SENT: %Correct=0.00 [H=0, S=2, N=2]
+WORD: %Corr=33.33, Acc=33.33 [H=1, D=0, S=2, I=0, N=3]
+===================================================================
+)");
+}
+
+TEST(HResults, TimitReferencesInLabelDirLikeHtk) {
+  TempDir d;
+  std::filesystem::create_directory(d / "labs");
+  spit(d / "list", "A\nB\n");
+  spit(d / "u1.rec", "0 100 A\n100 200 B\n");
+  spit(d / "u2.rec", "0 100 B\n");
+  spit(d / "labs/u1.phn", "0 1600 A\n1600 3200 B\n");
+  spit(d / "labs/u2.phn", "0 1600 A\n");
+  expect_like_htk("-f -t -L labs -X phn -G TIMIT -g HTK list u1.rec u2.rec", d.path(),
+                  R"(------------------------ Sentence Scores --------------------------
+====================== HTK Results Analysis =======================
+  Date: Sun Dec 13 10:53:57 2026
+  Ref : labs
+  Rec : u1.rec
+-------------------------- File Results ---------------------------
+u1.rec:  100.00(100.00)  [H=   2, D=  0, S=  0, I=  0, N=  2]
+u2.rec:    0.00(  0.00)  [H=   0, D=  0, S=  1, I=  0, N=  1]
+Aligned transcription: labs/u2.phn vs u2.rec
+ LAB: A 
+ REC: B 
+------------------------ Overall Results --------------------------
+SENT: %Correct=50.00 [H=1, S=1, N=2]
+WORD: %Corr=66.67, Acc=66.67 [H=2, D=0, S=1, I=0, N=3]
+===================================================================
+)");
+}
