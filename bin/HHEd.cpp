@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
                  {'z', "", "", "zero all aliases", "off"},
                  standard_option('B'), standard_option('H'), standard_option('M'),
                  standard_option('T')},
-                2619};
+                2619,
+                "\n Commands: AT RT MU TI UT CO RN SH (HTK 3.4.1 semantics).\n"};
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     if (a.positional().empty()) raise(2619, "HHEd: Edit script file name expected");
     if (a.positional().size() < 2) raise(2619, "HHEd: HMM list file name expected");
