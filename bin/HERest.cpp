@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
       "HERest [options] hmmList dataFiles...",
       {{'c', "f", "f", "Mixture pruning threshold", "10.0"},
        {'d', "s", "s", "dir to find hmm definitions", "current"},
-       {'j', "i", "N", "accumulate with N threads (not in HTK)", "1"},
+       {'j', "i", "N", "threads for accumulation", "1"},
        {'m', "i", "N", "set min examples needed per model", "3"},
        {'o', "s", "s", "extension for new hmm files", "as src"},
        {'p', "i", "N", "set parallel mode to N", "off"},
@@ -33,11 +33,12 @@ int main(int argc, char** argv) {
        standard_option('I'), standard_option('L'), standard_option('M'), standard_option('T'),
        standard_option('X')},
       2319,
-      "\n -j N runs the accumulation on N threads; the models written are the same\n"
+      "\n -j N (not in HTK) runs the accumulation on N threads; the models written are the same\n"
       " bytes for any N, and -p N accumulator files merged with -p 0 give the same\n"
       " models as one run over all the data.\n"};
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     HERestOptions opt;
+    if (a.has('F')) a.config().set("HPARM", "SOURCEFORMAT", a.str('F'));  // HTK's -F
     const Config& cfg = a.config();
     for (const char* mod : {"HFWDBKWD", "HFB"}) {  // HFB's configuration, as HTK reads it
       if (auto v = cfg.get_float(mod, "PRUNEINIT")) opt.prune.init = *v;
