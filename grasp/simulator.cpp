@@ -12,7 +12,7 @@ namespace ghtk::grasp {
 namespace {
 
 // Stream keys: each random purpose gets its own generator.
-enum Stream : uint64_t { kUserStream = 1, kPlanStream = 2, kDemoStream = 3 };
+enum Stream : uint64_t { kUserStream = 1, kPlanStream = 2, kDemoStream = 3, kGloveStream = 4 };
 
 // Flexion joints (as opposed to abductions and the palm arch).
 bool is_flexion(int j) { return j <= kLittlePip; }
@@ -30,13 +30,12 @@ class Demo {
       : opt_(opt), user_(user), rng_(rng), cur_(user.rest) {}
 
   void silence(double seconds) {
-    Posture rest = jittered(user_.rest, 0.02);
+    Posture rest = jittered(user_.rest, 0.05);
     int n = frames_for(seconds / user_.speed);
     int settle = std::min(n, frames_for(0.15));
     begin("SIL");
     move(rest, settle, nullptr, 0, 0);
     hold(n - settle);
-    end();
   }
 
   // Finger movements without contact; some look like the start of a grasp.
@@ -45,19 +44,26 @@ class Demo {
     int moves = 1 + static_cast<int>(rng_.below(3));
     for (int m = 0; m < moves; ++m) {
       Posture target;
-      if (rng_.chance(0.35)) {
+      if (rng_.chance(0.1)) {
         const auto& g = user_.grasp[rng_.below(grasp_classes().size())];
-        double f = rng_.uniform(0.4, 0.8);
+        double f = rng_.uniform(0.3, 0.7);
         for (int j = 0; j < kAngles; ++j) target[j] = cur_[j] + f * (g[j] - cur_[j]);
       } else {
-        for (int j = 0; j < kAngles; ++j)
-          target[j] = user_.rest[j] + rng_.normal(0.0, is_flexion(j) ? 0.3 : 0.1);
+        // A fidget: one or two digits flex or stretch, the others stay.
+        for (int j = 0; j < kAngles; ++j) target[j] = user_.rest[j] + rng_.normal(0.0, 0.04);
+        int digits = 1 + static_cast<int>(rng_.below(2));
+        for (int k = 0; k < digits; ++k) {
+          int finger = static_cast<int>(rng_.below(5));  // thumb, index ... little
+          int first = finger == 0 ? kThumbRot : kIndexMcp + 2 * (finger - 1);
+          int last = finger == 0 ? kThumbIp : first + 1;
+          double amount = rng_.chance(0.7) ? rng_.uniform(0.4, 1.0) : -rng_.uniform(0.2, 0.4);
+          for (int j = first; j <= last; ++j) target[j] += amount;
+        }
       }
       move(target, frames_for(rng_.uniform(0.25, 0.5) / user_.speed), nullptr, 0, 0);
       hold(frames_for(rng_.uniform(0.0, 0.2) / user_.speed));
     }
     move(jittered(user_.rest, 0.03), frames_for(rng_.uniform(0.2, 0.4) / user_.speed), nullptr, 0, 0);
-    end();
   }
 
   // Reach and grasp, then hold; the contacts close near the end of the reach.
@@ -73,8 +79,11 @@ class Demo {
       double p = std::clamp(c.reliability - user_.contact_slip, 0.05, 1.0);
       if (rng_.chance(p)) pressure[c.sensor] = c.psi * force * rng_.uniform(0.7, 1.3);
     }
-    begin(gc.name);
     int reach = frames_for(rng_.uniform(0.3, 0.6) / user_.speed);
+    // The grasp starts where the reach becomes visible, as an annotator
+    // marks it: the first, slow part of the movement stays in the
+    // preceding silence or garbage.
+    begin(gc.name, static_cast<int>(angles_.size()) + reach / 6);
     int ramp = frames_for(rng_.uniform(0.06, 0.15) / user_.speed);
     int early = std::min(reach - 1, static_cast<int>(ramp * rng_.uniform(0.3, 1.0)));
     move(target, reach, &pressure, reach - early, ramp);
@@ -84,7 +93,6 @@ class Demo {
     int hold_n = frames_for(rng_.uniform(0.4, 1.2) / user_.speed);
     move(squeeze, hold_n, &pressure, -early, ramp);
     held_ = pressure;
-    end();
   }
 
   // Contacts open quickly while the hand opens back to rest.
@@ -92,14 +100,16 @@ class Demo {
     begin("REL");
     int n = frames_for(rng_.uniform(0.25, 0.45) / user_.speed);
     int drop = std::min(n, frames_for(rng_.uniform(0.05, 0.12) / user_.speed));
-    Posture from = cur_, to = jittered(user_.rest, 0.03);
+    Posture from = cur_, to = jittered(user_.rest, 0.05);
+    // The release ends once the hand has nearly opened; the slow end of the
+    // movement belongs to what follows.
+    next_start_ = static_cast<int>(angles_.size()) + (3 * n) / 4;
     for (int i = 1; i <= n; ++i) {
       double s = min_jerk(static_cast<double>(i) / n);
       for (int j = 0; j < kAngles; ++j) cur_[j] = from[j] + s * (to[j] - from[j]);
       double env = i <= drop ? 1.0 - static_cast<double>(i) / drop : 0.0;
       push(env, &held_);
     }
-    end();
   }
 
   Capture finish(std::string name, int user, bool train) {
@@ -107,6 +117,9 @@ class Demo {
     c.name = std::move(name);
     c.user = user;
     c.train = train;
+    // Each label runs to the start of the next one.
+    for (size_t i = 0; i < labels_.size(); ++i)
+      labels_[i].end = i + 1 < labels_.size() ? labels_[i + 1].start : static_cast<int>(angles_.size());
     c.labels = std::move(labels_);
     add_noise(c.frames);
     return c;
@@ -119,8 +132,15 @@ class Demo {
     return q;
   }
 
-  void begin(const std::string& label) { labels_.push_back({static_cast<int>(angles_.size()), 0, label}); }
-  void end() { labels_.back().end = static_cast<int>(angles_.size()); }
+  // A new label from the current frame (or from where the previous
+  // segment asked its successor to start), or from frame `at`.
+  void begin(const std::string& label) {
+    begin(label, next_start_ >= 0 ? next_start_ : static_cast<int>(angles_.size()));
+  }
+  void begin(const std::string& label, int at) {
+    next_start_ = -1;
+    labels_.push_back({at, 0, label});
+  }
 
   // Moves from the current posture to `to` in n frames. With a pressure
   // pattern, contact ramps up over `ramp` frames starting `onset` frames
@@ -177,7 +197,8 @@ class Demo {
   std::array<double, kTactile> held_{};
   std::vector<Posture> angles_;
   std::vector<std::array<double, kTactile>> pressures_;
-  std::vector<Segment> labels_;
+  std::vector<Segment> labels_;  // ends are set by finish()
+  int next_start_ = -1;
 };
 
 }  // namespace
@@ -194,20 +215,22 @@ UserModel make_user(const SimOptions& opt, int user) {
   u.id = user;
   u.speed = speed[(user - 1) % 4] * rng.uniform(0.95, 1.05);
   u.angle_noise = 0.02 * c;
-  u.drift = 0.02 * c;
-  u.spread = 0.05 * c;
+  u.drift = 0.012 * c;
+  u.spread = 0.07 * c;
   u.force = rng.uniform(0.8, 1.2);
-  u.contact_slip = 0.05 * (c - 0.8);
+  u.contact_slip = 0.08 * (c - 0.6);
   u.tactile_noise = 0.3 * c;
   Posture offset;
-  for (int j = 0; j < kAngles; ++j) offset[j] = rng.normal(0.0, 0.08 * v);
+  for (int j = 0; j < kAngles; ++j) offset[j] = rng.normal(0.0, 0.04 * v);
   for (int j = 0; j < kAngles; ++j) u.rest[j] = rest_posture()[j] + offset[j];
   for (const GraspClass& g : grasp_classes()) {
     Posture p;
     for (int j = 0; j < kAngles; ++j) p[j] = g.posture[j] + offset[j] + rng.normal(0.0, 0.05 * c);
     u.grasp.push_back(p);
   }
-  for (auto& o : u.offset) o = rng.uniform(0.0, 0.8);
+  // The offsets belong to the sensors of the one glove all users wear.
+  Rng glove(opt.seed, kGloveStream);
+  for (auto& o : u.offset) o = glove.uniform(0.2, 0.8);
   return u;
 }
 

@@ -113,18 +113,18 @@ TEST(GSim, ContactPatternsFollowTheTaxonomy) {
   // No contact at rest: offsets and noise only.
   EXPECT_LT(silence_max, 4.0);
   for (int k : {kPalmDistalRadial, kPalmDistalUlnar, kPalmProximalRadial, kPalmProximalUlnar})
-    EXPECT_GT(share("PoS", k), 0.8) << k;
-  EXPECT_GT(share("PoE", kPalmDistalRadial), 0.8);
-  EXPECT_GT(share("PoE", kPalmProximalRadial), 0.8);
+    EXPECT_GT(share("PoS", k), 0.65) << k;
+  EXPECT_GT(share("PoE", kPalmDistalRadial), 0.65);
+  EXPECT_GT(share("PoE", kPalmProximalRadial), 0.65);
   EXPECT_EQ(share("PoE", kPalmDistalUlnar), 0.0);
   EXPECT_EQ(share("PoE", kPalmProximalUlnar), 0.0);
-  EXPECT_GT(share("PoH", kPalmDistalRadial), 0.8);
-  EXPECT_GT(share("PoH", kPalmDistalUlnar), 0.8);
+  EXPECT_GT(share("PoH", kPalmDistalRadial), 0.65);
+  EXPECT_GT(share("PoH", kPalmDistalUlnar), 0.65);
   EXPECT_EQ(share("PoH", kPalmProximalRadial), 0.0);
-  EXPECT_GT(share("Lat", kIndexRadialMiddle), 0.8);
-  EXPECT_GT(share("Lat", kTipThumb), 0.8);
+  EXPECT_GT(share("Lat", kIndexRadialMiddle), 0.65);
+  EXPECT_GT(share("Lat", kTipThumb), 0.65);
   EXPECT_EQ(share("Lat", kTipIndex), 0.0);
-  EXPECT_GT(share("Add", kMiddleRadialMiddle), 0.8);
+  EXPECT_GT(share("Add", kMiddleRadialMiddle), 0.65);
   EXPECT_EQ(share("Add", kTipThumb), 0.0);
 }
 
