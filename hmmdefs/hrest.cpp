@@ -23,7 +23,7 @@ class HRestEstimator {
         acc_(hmm, swidth_) {
     for (int j = 1; j + 1 < N_; ++j)
       for (const StreamElem& se : hmm_.state(j).streams) max_mix_ = std::max(max_mix_, se.num_mix());
-    const int T = segs.max_length();
+    const int T = max_t_ = segs.max_length();
     alpha_.resize(size_t(N_) * T);
     beta_.resize(size_t(N_) * T);
     outp_.resize(size_t(N_) * T);
@@ -75,7 +75,7 @@ class HRestEstimator {
 
  private:
   // Matrices indexed [state][t] with rows of length max T.
-  size_t at(int j, int t) const { return size_t(j) * segs_.max_length() + t; }
+  size_t at(int j, int t) const { return size_t(j) * max_t_ + t; }
   double& A(int j, int t) { return alpha_[at(j, t)]; }
   double& B(int j, int t) { return beta_[at(j, t)]; }
   float& O(int j, int t) { return outp_[at(j, t)]; }
@@ -391,6 +391,7 @@ class HRestEstimator {
   std::vector<std::vector<float>> floors_;
   std::unordered_map<const void*, int> var_uses_;
   int max_mix_ = 1;
+  int max_t_ = 0;   // row length of the [state][t] matrices
   int T_ = 0;
   std::vector<double> alpha_, beta_;
   std::vector<float> outp_, mixp_, strp_, occr_, zot_;
