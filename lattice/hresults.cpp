@@ -12,6 +12,12 @@
 
 namespace ghtk {
 
+namespace {
+// HResults -T flags, as HTK's.
+constexpr int kTraceAlternatives = 2;  // errors of each alternative (-d)
+constexpr int kTraceSpeakers = 4;      // speaker names found by -k
+}  // namespace
+
 std::vector<std::string> read_label_list(const std::string& path) {
   std::string text = read_file(path, 3310, "ReadHMMList");
   std::vector<std::string> out;
@@ -140,8 +146,13 @@ void ResultsScorer::match_rec(const std::string& rec_name, const std::string& la
       best_counts = c;
       best = std::move(test);
     }
+    if (out_.tracing(kTraceAlternatives)) {
+      if (i == 0) out_.printf("%s:", base_name(rec_name).c_str());
+      out_.printf(" %2d", c.errors());
+    }
   }
   if (!found) return;
+  if (out_.tracing(kTraceAlternatives)) out_.print("\n");
   bool error = record(best_counts, rec_name);
   if (opt_.full) print_file(base_name(rec_name), best_counts);
   if ((opt_.aligned && error) || opt_.phone_stats) {
@@ -162,9 +173,11 @@ bool ResultsScorer::record(const AlignCounts& c, const std::string& rec_name) {
   if (!error) ++phrcor_;
   if (opt_.speaker_mask) {
     std::string spk;
+    if (out_.tracing(kTraceSpeakers)) out_.printf("Finding speaker for %s ", rec_name.c_str());
     if (!mask_match(*opt_.speaker_mask, rec_name, &spk)) {
       ++speaker_fails_;
     } else {
+      if (out_.tracing(kTraceSpeakers)) out_.printf(":speaker is %s\n", spk.c_str());
       Speaker& s = speakers_[spk];
       s.del += c.del;
       s.ins += c.ins;

@@ -326,3 +326,13 @@ WORD: %Corr=66.67, Acc=66.67 [H=2, D=0, S=1, I=0, N=3]
 ===================================================================
 )");
 }
+
+TEST(HResults, TracesAlternativesAndSpeakersLikeHtk) {
+  SmallSet s;
+  auto r = hresults("-T 6 -d 2 -k 's%_*' -I ref.mlf list hyp.mlf", s.d.path());
+  EXPECT_EQ(r.status, 0) << r.err;
+  // HTK 3.4.1's first lines for the same run.
+  EXPECT_EQ(r.out.substr(0, r.out.find("=====")),
+            "s1_a.rec:  3  2\nFinding speaker for s1_a.rec :speaker is 1\n"
+            "s2_b.rec:  2\nFinding speaker for s2_b.rec :speaker is 2\n");
+}
