@@ -23,9 +23,8 @@ std::vector<std::string> line_tokens(std::string_view line, const std::string& w
       // An empty quoted string still counts as a token ("" as a unit).
       out.push_back(*s);
     }
-  } catch (HtkError& e) {
-    e.wrap(8050, "ReadDict: bad quoting " + where);
-    throw;
+  } catch (const HtkError& e) {
+    raise(8050, std::string("ReadDict: bad quoting (") + e.what() + ") " + where);
   }
   return out;
 }

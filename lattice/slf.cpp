@@ -41,7 +41,9 @@ std::string slf_escape(const std::string& s) {
   std::string out;
   for (size_t i = 0; i < s.size(); ++i) {
     unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c == '\\' || (i == 0 && (c == '"' || c == '\''))) {
+    // A space is escaped too (HTK writes it bare, which no reader can
+    // read back; both HTK's reader and ours take "\ " as a space).
+    if (c == '\\' || c == ' ' || (i == 0 && (c == '"' || c == '\''))) {
       out += '\\';
       out += static_cast<char>(c);
     } else if (std::isprint(c)) {
@@ -108,9 +110,8 @@ class FieldReader {
     try {
       auto s = parse_string(text_, pos_, quoted);
       return s ? *s : std::string();
-    } catch (HtkError& e) {
-      e.wrap(8250, where("ReadLattice: bad field value"));
-      throw;
+    } catch (const HtkError& e) {
+      fail(8250, std::string("bad field value (") + e.what() + ")");
     }
   }
 
@@ -145,12 +146,12 @@ class FieldReader {
     else value();
   }
 
-  [[noreturn]] void fail(int code, const std::string& msg) const {
-    raise(code, where("ReadLattice: " + msg));
+  [[noreturn]] void fail(int code, const std::string& msg) const { fail_at(line_, code, msg); }
+  // For errors found after a line was read: name the line it started on.
+  [[noreturn]] void fail_at(int line, int code, const std::string& msg) const {
+    raise(code, strf("ReadLattice: %s in %s, line %d", msg.c_str(), origin_.c_str(), line));
   }
-  std::string where(const std::string& msg) const {
-    return strf("%s in %s, line %d", msg.c_str(), origin_.c_str(), line_);
-  }
+  int line() const { return line_; }
 
  private:
   // HTK's ParseNumber: 0 = not a number, 1 = integer, 2 = float ('.').
@@ -274,6 +275,7 @@ Lattice read_one(FieldReader& in, const std::vector<Lattice>& known) {
       node_seen[n] = true;
       --nodes_left;
     } else if (name == "J") {
+      const int item_line = in.line();
       long n = in.integer('J', del);
       if (n < 0 || n >= na) in.fail(8251, strf("Lattice does not contain arc %ld", n));
       if (link_seen[n]) in.fail(8251, strf("Duplicate info for arc %ld", n));
@@ -319,7 +321,7 @@ Lattice read_one(FieldReader& in, const std::vector<Lattice>& known) {
         }
       }
       if (s < 0 || e < 0 || (!word && words_on_links))
-        in.fail(8250, strf("Need to know S,E [and W] for arc %ld", n));
+        in.fail_at(item_line, 8250, strf("Need to know S,E [and W] for arc %ld", n));
       link.start = static_cast<int>(s);
       link.end = static_cast<int>(e);
       SlfNode& end = lat.nodes[e];
@@ -328,7 +330,7 @@ Lattice read_one(FieldReader& in, const std::vector<Lattice>& known) {
         end.variant = v;
       }
       if (word && end.word != *word)
-        in.fail(8251, strf("Lattice arc (%ld) W field (%s) different from node (%s)", n,
+        in.fail_at(item_line, 8251, strf("Lattice arc (%ld) W field (%s) different from node (%s)", n,
                            word->c_str(), end.word.c_str()));
       link_seen[n] = true;
       --links_left;
