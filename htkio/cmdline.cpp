@@ -311,8 +311,11 @@ int run_tool(int argc, char** argv, const ToolSpec& spec,
     Args args = parse_args(spec, words);
     rep.set_trace(args.trace());
     if (args.show_config()) std::fputs(args.config().print().c_str(), stdout);
-    if (args.positional().empty() && args.options().empty() && args.info_printed()) return 0;
-    int rc = body(args, rep);
+    int rc = 0;
+    if (!(args.positional().empty() && args.options().empty() && args.info_printed()))
+      rc = body(args, rep);
+    // HTK lists the configuration again at exit, with the entries it used.
+    if (args.show_config()) std::fputs(args.config().print().c_str(), stdout);
     if (args.show_version())
       std::printf("\nGraspHTK Version Information\n%-10s %-10s : HTK 3.4.1 compatible\n",
                   spec.name.c_str(), "0.1");

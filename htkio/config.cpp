@@ -170,9 +170,15 @@ const ConfigEntry* Config::find(const std::string& module, const std::string& na
   std::string m = to_upper(module), n = to_upper(name);
   if (!m.empty())
     for (const auto& e : entries_)
-      if (e.module == m && e.name == n) return &e;
+      if (e.module == m && e.name == n) {
+        *e.seen = true;
+        return &e;
+      }
   for (const auto& e : entries_)
-    if (e.module.empty() && e.name == n) return &e;
+    if (e.module.empty() && e.name == n) {
+      *e.seen = true;
+      return &e;
+    }
   return nullptr;
 }
 
@@ -232,7 +238,7 @@ std::string Config::print() const {
     out += strf("HTK Configuration Parameters[%d]\n", static_cast<int>(entries_.size()));
     out += strf("  %-14s  %-14s  %16s\n", "Module/Tool", "Parameter", "Value");
     for (const auto& e : entries_) {
-      out += strf("# %-14s  %-14s  ", e.module.c_str(), e.name.c_str());
+      out += strf("%c %-14s  %-14s  ", *e.seen ? ' ' : '#', e.module.c_str(), e.name.c_str());
       switch (e.kind) {
         case ConfigKind::String: out += strf("%16s", e.text.c_str()); break;
         case ConfigKind::Bool: out += strf("%16s", e.bool_value ? "TRUE" : "FALSE"); break;

@@ -3,6 +3,8 @@
 // (T/TRUE/F/FALSE booleans, integers, floats with a '.', else strings).
 // A module-qualified entry beats an unqualified one for that module.
 #pragma once
+#include <atomic>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +21,10 @@ struct ConfigEntry {
   long int_value = 0;
   double float_value = 0.0;
   bool bool_value = false;
+  // Set once a module has looked the entry up: -D's listing at exit marks
+  // unused entries with '#', as HTK does. Shared by copies of the Config,
+  // since tools hand modules adjusted copies.
+  std::shared_ptr<std::atomic<bool>> seen = std::make_shared<std::atomic<bool>>(false);
 };
 
 class Config {

@@ -87,3 +87,28 @@ TEST(Config, IncludeReadsRelativeFile) {
   EXPECT_EQ(c.get_int("", "INNER").value(), 7);
   EXPECT_EQ(c.get_int("", "OUTER").value(), 1);
 }
+
+TEST(Config, LookupMarksEntrySeenInListing) {
+  Config c;
+  c.load_text("TARGETKIND = USER\nFOO = 1\n", "cfg");
+  c.get_string("HPARM", "TARGETKIND");
+  EXPECT_EQ(c.print(),
+            "\nHTK Configuration Parameters[2]\n"
+            "  Module/Tool     Parameter                  Value\n"
+            "#                 FOO                            1\n"  // as HTK prints it
+            "                  TARGETKIND                  USER\n\n");
+}
+
+TEST(Config, ToolListsConfigAtStartAndExit) {
+  // HTK 3.4.1 HList -D prints the listing before and after its work; at
+  // exit the entries it read have lost their '#'.
+  test::TempDir d;
+  test::spit(d / "cfg", "TARGETKIND = USER\nfoo = \"a b\"\n");
+  auto r = test::run(test::tool("HList") + " -D -C cfg -e 0 " +
+                         test::golden("corpus/data/u1_train_005.usr"),
+                     d.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("#                 TARGETKIND                  USER\n"), r.out.find("TARGETKIND") - 18);
+  EXPECT_NE(r.out.rfind("                  TARGETKIND                  USER\n"), std::string::npos);
+  EXPECT_NE(r.out.rfind("#                 FOO                          a b\n"), r.out.find("FOO") - 18);
+}
