@@ -229,7 +229,7 @@ class HInitEstimator {
       const float z = va.sum[k] / va.occ - x * x;
       var[k] = z < floor[k] ? floor[k] : z;
     }
-    fix_diag_gconst(mp);
+    fix_gconst(mp);
   }
 
   HmmSet& hs_;

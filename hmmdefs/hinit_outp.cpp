@@ -108,14 +108,7 @@ void fix_mix_gconst(MixPdf& mp) {
   if (mp.ckind == CovKind::Full)
     fix_full_gconst(mp, -cov_det(*mp.inv));
   else
-    fix_diag_gconst(mp);
-}
-
-void fix_diag_gconst(MixPdf& mp) {
-  const std::vector<float>& v = mp.var->v;
-  float sum = static_cast<float>(double(v.size()) * std::log(TPI));
-  for (float x : v) sum += x <= MINLARG ? float(LZERO) : float(std::log(double(x)));
-  mp.gconst = sum;
+    fix_gconst(mp);
 }
 
 void fix_all_mix_gconsts(HmmSet& hs) {

@@ -38,9 +38,6 @@ inline const void* cov_key(const MixPdf& mp) {
                                    : static_cast<const void*>(mp.var.get());
 }
 
-// HTK's FixDiagGConst: gConst = n log(2 pi) + sum log var, each log
-// taken in double, rounded to float and added to a float sum.
-void fix_diag_gconst(MixPdf& mp);
 // fix_mix_gconst for every Gaussian of the set used with weight > MINMIX
 // (HTK's FixAllGConsts), each once.
 void fix_all_mix_gconsts(HmmSet& hs);

@@ -360,7 +360,7 @@ class HRestEstimator {
       if (x < o_.v_defunct) return false;
       var[k] = x;
     }
-    fix_diag_gconst(mp);
+    fix_gconst(mp);
     return true;
   }
 
