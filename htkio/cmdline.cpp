@@ -262,7 +262,12 @@ std::string usage_text(const ToolSpec& spec) {
   std::string out = "\nUSAGE: " + spec.synopsis + "\n\n";
   out += strf(" %-45s%s\n\n", "Option", "Default");
   auto line = [&](char l, const std::string& mv, const std::string& help, const std::string& d) {
-    out += strf(" -%c %-4s %-37s%s\n", l, mv.c_str(), help.c_str(), d.c_str());
+    std::string row = strf(" -%c %-4s %-37s", l, mv.c_str(), help.c_str());
+    // A long description still keeps a space before the default.
+    if (!d.empty() && row.back() != ' ') row += ' ';
+    row += d;
+    while (!row.empty() && row.back() == ' ') row.pop_back();
+    out += row + "\n";
   };
   std::vector<const OptionSpec*> tool_opts, std_opts;
   for (const auto& o : spec.options)
