@@ -159,3 +159,17 @@ TEST(GSim, ToolWritesCorpusAndRejectsBadOptions) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("one output directory expected"), std::string::npos) << r.err;
 }
+
+TEST(GSim, VariabilityZeroGivesTheTaxonomysNoiseFreeHand) {
+  SimOptions o = small(2);
+  o.variability = 0.0;
+  for (const Capture& c : simulate_corpus(o)) {
+    // The opening silence is at rest (its last frames already hold the
+    // slow start of the first reach, which the annotation leaves in it).
+    for (int t = 0; t < 15; ++t)
+      for (int j = 0; j < kAngles; ++j)
+        ASSERT_FLOAT_EQ(c.frames[t][j], static_cast<float>(rest_posture()[j])) << c.name << " " << t;
+  }
+  o.variability = -1.0;
+  EXPECT_EQ(test::expect_htk_error([&] { simulate_corpus(o); }).code(), 5020);
+}
