@@ -3,6 +3,8 @@
 // WriteDict layout.
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "lattice/dict.h"
 #include "support/testing.h"
 
@@ -57,6 +59,9 @@ struct BadDict {
   const char* message;
   int line;
 };
+
+// Test names show the expected message, not the struct's bytes.
+void PrintTo(const BadDict& b, std::ostream* os) { *os << b.message; }
 
 class DictErrors : public ::testing::TestWithParam<BadDict> {};
 

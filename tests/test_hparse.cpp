@@ -3,6 +3,8 @@
 // (their outputs are inlined below), same language, and every error path.
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "htkio/files.h"
 #include "lattice/hparse.h"
 #include "lattice/slf.h"
@@ -212,6 +214,9 @@ struct BadGrammar {
   const char* message;
   int line, column;
 };
+
+// Test names show the expected message, not the struct's bytes.
+void PrintTo(const BadGrammar& b, std::ostream* os) { *os << b.message; }
 
 class HParseErrors : public ::testing::TestWithParam<BadGrammar> {};
 

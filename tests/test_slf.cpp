@@ -2,6 +2,8 @@
 // score bases, and every reader error (code, file and line).
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <cmath>
 
 #include "htkio/files.h"
@@ -120,6 +122,9 @@ struct BadSlf {
   const char* message;
   int line;
 };
+
+// Test names show the expected message, not the struct's bytes.
+void PrintTo(const BadSlf& b, std::ostream* os) { *os << b.message; }
 
 class SlfErrors : public ::testing::TestWithParam<BadSlf> {};
 
