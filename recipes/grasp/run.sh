@@ -207,9 +207,9 @@ report=()
 for u in $users; do report+=(-u "$u" "single_$u/results.txt"); done
 for u in $users; do report+=(-m "$u" "multi33/results_$u.txt"); done
 report+=(-M multi33/results.txt)
-report+=(-s "33: angles + tactile + max" multi33/rec.mlf multi33/results.txt)
-report+=(-s "32: angles + tactile" multi32/rec.mlf multi32/results.txt)
-report+=(-s "16: angles only" multi16/rec.mlf multi16/results.txt)
+report+=(-s "$(dims_of 33): angles + tactile + max" multi33/rec.mlf multi33/results.txt)
+report+=(-s "$(dims_of 32): angles + tactile" multi32/rec.mlf multi32/results.txt)
+report+=(-s "$(dims_of 16): angles only" multi16/rec.mlf multi16/results.txt)
 report+=(-c multi33/results_conf.txt)
 for f in $(sed -n '1p;$p' feat33/test.scp); do report+=(-f "$(basename "$f" .usr)"); done
 progress "GReport: tables, figures and the HTML report"
