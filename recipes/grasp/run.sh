@@ -74,14 +74,17 @@ step() {
     echo "run.sh: step failed: $*" >&2
     echo "--- end of $out/logs/$log.log:" >&2
     tail -n 15 "logs/$log.log" >&2
-    exit 1
+    return 1
   fi
 }
 export -f step
 
-# Runs "step" for each line of stdin (LOG TOOL ARGS...), $jobs at a time.
+# Runs "step" for each line of stdin (LOG TOOL ARGS...), $jobs at a time;
+# the first failure stops xargs from starting more (status 255).
 parallel() {
-  xargs -P "$jobs" -L 1 bash -c 'step "$@"' _ || die "a parallel step failed (messages above)"
+  local rc=0
+  xargs -P "$jobs" -L 1 bash -c 'step "$@" || exit 255' _ || rc=$?
+  [ "$rc" -eq 0 ] || die "a parallel step failed (messages above)"
 }
 
 # --- 1. Recordings -----------------------------------------------------------
