@@ -4,6 +4,7 @@
 #include "htkio/error.h"
 #include "htkio/strings.h"
 #include "lattice/hbuild.h"
+#include "lattice/hbuild_bigram.h"
 #include "lattice/wordnet.h"
 
 using namespace ghtk;
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
                 "HBuild [options] wordList latFile",
                 {{'b', "", "", "binary lattice output", "ASCII"},
                  {'m', "s", "s", "load matrix bigram from s (not supported)", "off"},
-                 {'n', "s", "s", "load back-off bigram from s (not supported)", "off"},
+                 {'n', "s", "s", "load back-off bigram from s", "off"},
                  {'s', "ss", "s1 s2", "s1/s2 are bigram start/end labels", "!ENTER !EXIT"},
                  {'t', "ss", "s1 s2", "bracket word-loop/pair with s1 s2", "off"},
                  {'u', "s", "s", "set unknown symbol to s", "!NULL"},
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     int kinds = a.has('m') + a.has('n') + a.has('w') + a.has('x');
     if (kinds > 1) raise(3019, "HBuild: Can only specifiy one of -m, -n, -w, -x");
-    for (char c : {'m', 'n', 'w'})
+    for (char c : {'m', 'w'})
       if (a.has(c)) raise(3001, strf("HBuild: -%c (bigram and word-pair grammars) is not supported", c));
     if (a.positional().size() < 1) raise(3019, "HBuild: Word List file name expected");
     if (a.positional().size() < 2) raise(3019, "HBuild: output lattice file name expected");
@@ -48,6 +49,17 @@ int main(int argc, char** argv) {
       for (const auto& w : network_words(in))
         if (!words.find(w)) raise(8251, "ReadLattice: Word " + w + " not in dict");
       lat = expand_sublattices(in);
+    } else if (a.has('n')) {
+      if (a.trace() & 1) r.printf("Reading bigram from file %s\n", a.str('n').c_str());
+      BigramNetOptions o;
+      if (a.has('s')) {
+        o.enter = a.str('s', 0);
+        o.exit = a.str('s', 1);
+      }
+      if (a.has('z')) o.zap_unknown = a.has('u') ? a.str('u') : std::string("!NULL");
+      BackoffBigram lm = read_arpa_bigram(a.str('n'));
+      if (a.trace() & 1) r.printf("Converting back-off bigram -> lattice\n");
+      lat = build_backoff_bigram(lm, words, o);
     } else {
       std::optional<std::pair<std::string, std::string>> bracket;
       if (a.has('t')) bracket = std::make_pair(a.str('t', 0), a.str('t', 1));
