@@ -12,6 +12,8 @@ using namespace ghtk;
 int main(int argc, char** argv) {
   return run_tool(argc, argv, hvite_tool_spec(), [](Args& a, Reporter& rep) {
     HViteOptions opt = hvite_options_from(a);
+    if (opt.n_toks > 1 && opt.n_trans == 1)
+      rep.warning(3230, "HVite: Performing nbest recognition with no nbest output");
     HVite hv(opt, a.config(), rep);
     if (a.has('R')) {
       if (!hv.network()) raise(3230, "HVite: streaming (-R) needs a network (-w file)");

@@ -39,6 +39,9 @@ struct HViteOptions {
   int threads = 1;                // -j
   double beam_inc = 0.0, beam_lim = 1.0e10;  // -t f inc lim (alignment retries)
   bool force_out = false;         // HREC: FORCEOUT
+  // -n i [N]: tokens per state and N-best count. The decoder keeps one
+  // token per state; its 1-best is what HTK's -n i writes for N = 1.
+  int n_toks = 0, n_trans = 1;
 };
 
 // What decoding one file produced: the summary text HTK prints for it and

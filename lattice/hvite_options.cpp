@@ -20,6 +20,7 @@ ToolSpec hvite_tool_spec() {
       {'j', "i", "i", "decode files on i threads", "1"},
       {'l', "s", "s", "dir to store label files", "current"},
       {'m', "", "", "output model alignment", "off"},
+      {'n', "i|f", "i [N]", "N-best recognition (using i tokens)", "off"},
       {'o', "s", "s", "output label formating NCSTWMX", "none"},
       {'p', "f", "f", "inter model trans penalty (log)", "0.0"},
       {'r', "f", "f", "pronunciation prob scale factor", "1.0"},
@@ -43,7 +44,9 @@ ToolSpec hvite_tool_spec() {
       " order. -R recognises a live stream: frames are read from stdin\n"
       " (or a data file named after the HMM list) as HTK parameter data (htk)\n"
       " or text rows (text); each word is printed as \"start end word score\"\n"
-      " as soon as every surviving token agrees on it, then \".\" at the end.\n";
+      " as soon as every surviving token agrees on it, then \".\" at the end.\n"
+      " -n i gives the 1-best path (as HTK with N = 1); N-best lists (N > 1)\n"
+      " and lattices (-z) are not supported.\n";
   return spec;
 }
 
@@ -59,6 +62,20 @@ HViteOptions hvite_options_from(const Args& a) {
   if (a.has('i')) o.out_mlf = a.str('i');
   if (a.has('j')) o.threads = static_cast<int>(a.checked_int('j', 1, 256));
   if (a.has('l')) o.lab_dir = a.str('l');
+  if (a.has('n')) {
+    o.n_toks = static_cast<int>(a.checked_int('n', 2, 1024));
+    const OptionValue* n = a.last('n');
+    if (n->values.size() >= 2) {
+      const auto v = parse_long(n->values[1]);
+      if (!v) raise(5021, "GetChkedInt: Integer Arg Required for n option");
+      if (*v < 1 || *v > 10000)
+        raise(5022, strf("GetChkedInt: %ld out of range in option -n [1..10000]", *v));
+      o.n_trans = static_cast<int>(*v);
+    }
+    // Only the best path exists in our single-token decoder: refuse
+    // rather than write fewer alternatives than asked for.
+    if (o.n_trans > 1) raise(3230, "HVite: N-best output (-n i N with N > 1) is not supported");
+  }
   if (a.has('o')) o.lab_form = a.str('o'), o.has_lab_form = true;
   if (a.has('p')) d.word_pen = a.checked_real('p', -1000.0, 1000.0);
   if (a.has('r')) d.pr_scale = a.checked_real('r', 0.0, 1000.0);

@@ -211,3 +211,20 @@ TEST(HVite, TeeModelsPronunciationProbsAndOutputSymbolsAsHtk) {
               "#!MLF!#\n\"corpus/data/u1_test_001.rec\"\n"
               "6700000 8900000 Tip 308.898376\n");
 }
+
+// HTK 3.4.1 writes the same MLF with -n 4 as without it (checked with
+// /work/htk-build/bin/HVite on the golden data) and warns that no N-best
+// list is asked for; -n 4 1 is the same.
+TEST(HVite, TokensPerStateKeepTheOneBestAsHtk) {
+  GraspDir d;
+  RunResult r = d.recognise("-n 4 -i rec.mlf");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(d.out("rec.mlf"), slurp(golden("htk/rec.mlf")));
+  // Like HTK, the warning goes to stdout.
+  EXPECT_NE(r.out.find("WARNING [-3230]  HVite: Performing nbest recognition with no nbest output"),
+            std::string::npos)
+      << r.out;
+  RunResult one = d.recognise("-n 4 1 -i one.mlf");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(d.out("one.mlf"), slurp(golden("htk/rec.mlf")));
+}

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "support/testing.h"
 
@@ -176,4 +177,24 @@ TEST(HViteErrors, BadOptionValues) {
   EXPECT_NE(r.err.find("Must choose either alignment from network or labels"), std::string::npos)
       << r.err;
   EXPECT_FALSE(d.has_output());
+}
+
+// -n i [N]: i in 2..1024 and N in 1..10000 (HTK's ranges, error 5022);
+// a non-integer N is HTK's 5021; N > 1 (N-best lists) is refused.
+TEST(HViteErrors, BadTokenAndNBestCounts) {
+  ErrDir d;
+  const std::pair<const char*, const char*> cases[] = {
+      {"-n 1", "ERROR [+5022]  GetChkedInt: 1 out of range in option -n [2..1024]"},
+      {"-n 1025", "ERROR [+5022]  GetChkedInt: 1025 out of range in option -n [2..1024]"},
+      {"-n x", "ERROR [+5021]"},
+      {"-n 4 0", "ERROR [+5022]  GetChkedInt: 0 out of range in option -n [1..10000]"},
+      {"-n 4 2.5", "ERROR [+5021]  GetChkedInt: Integer Arg Required for n option"},
+      {"-n 4 5", "ERROR [+3230]  HVite: N-best output (-n i N with N > 1) is not supported"},
+  };
+  for (const auto& [opts, msg] : cases) {
+    RunResult r = d.recognise(opts, d.tmp / "one.scp");
+    EXPECT_NE(r.status, 0) << opts;
+    EXPECT_NE(r.err.find(msg), std::string::npos) << opts << ": " << r.err;
+    EXPECT_FALSE(d.has_output()) << opts;
+  }
 }
