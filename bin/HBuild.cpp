@@ -5,6 +5,7 @@
 #include "htkio/strings.h"
 #include "lattice/hbuild.h"
 #include "lattice/hbuild_bigram.h"
+#include "lattice/hbuild_matrix.h"
 #include "lattice/wordnet.h"
 
 using namespace ghtk;
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
   ToolSpec spec{"HBuild",
                 "HBuild [options] wordList latFile",
                 {{'b', "", "", "binary lattice output", "ASCII"},
-                 {'m', "s", "s", "load matrix bigram from s (not supported)", "off"},
+                 {'m', "s", "s", "load matrix bigram from s", "off"},
                  {'n', "s", "s", "load back-off bigram from s", "off"},
                  {'s', "ss", "s1 s2", "s1/s2 are bigram start/end labels", "!ENTER !EXIT"},
                  {'t', "ss", "s1 s2", "bracket word-loop/pair with s1 s2", "off"},
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     int kinds = a.has('m') + a.has('n') + a.has('w') + a.has('x');
     if (kinds > 1) raise(3019, "HBuild: Can only specifiy one of -m, -n, -w, -x");
-    for (char c : {'m', 'w'})
+    for (char c : {'w'})
       if (a.has(c)) raise(3001, strf("HBuild: -%c (bigram and word-pair grammars) is not supported", c));
     if (a.positional().size() < 1) raise(3019, "HBuild: Word List file name expected");
     if (a.positional().size() < 2) raise(3019, "HBuild: output lattice file name expected");
@@ -49,6 +50,14 @@ int main(int argc, char** argv) {
       for (const auto& w : network_words(in))
         if (!words.find(w)) raise(8251, "ReadLattice: Word " + w + " not in dict");
       lat = expand_sublattices(in);
+    } else if (a.has('m')) {
+      if (a.trace() & 1) r.printf("Reading bigram from file %s\n", a.str('m').c_str());
+      MatrixBigram bg = read_matrix_bigram(a.str('m'), r);
+      if (a.trace() & 1) r.printf("Converting matrix bigram -> lattice\n");
+      std::optional<std::string> zap;
+      if (a.has('z')) zap = a.has('u') ? a.str('u') : std::string("!NULL");
+      lat = build_matrix_bigram(bg, words, a.has('s') ? a.str('s', 0) : "!ENTER",
+                                a.has('s') ? a.str('s', 1) : "!EXIT", zap);
     } else if (a.has('n')) {
       if (a.trace() & 1) r.printf("Reading bigram from file %s\n", a.str('n').c_str());
       BigramNetOptions o;
