@@ -2,10 +2,10 @@
 // multi-level lattice (-x).
 #include "htkio/cmdline.h"
 #include "htkio/error.h"
-#include "htkio/strings.h"
 #include "lattice/hbuild.h"
 #include "lattice/hbuild_bigram.h"
 #include "lattice/hbuild_matrix.h"
+#include "lattice/hbuild_wordpair.h"
 #include "lattice/wordnet.h"
 
 using namespace ghtk;
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                  {'s', "ss", "s1 s2", "s1/s2 are bigram start/end labels", "!ENTER !EXIT"},
                  {'t', "ss", "s1 s2", "bracket word-loop/pair with s1 s2", "off"},
                  {'u', "s", "s", "set unknown symbol to s", "!NULL"},
-                 {'w', "s", "s", "load word-pair grammar from s (not supported)", "off"},
+                 {'w', "s", "s", "load word-pair grammar from s", "off"},
                  {'x', "s", "s", "load multi-level lattice from s", "off"},
                  {'z', "", "", "ignore ngrams with unknown symbol", "off"},
                  standard_option('T')},
@@ -27,8 +27,6 @@ int main(int argc, char** argv) {
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     int kinds = a.has('m') + a.has('n') + a.has('w') + a.has('x');
     if (kinds > 1) raise(3019, "HBuild: Can only specifiy one of -m, -n, -w, -x");
-    for (char c : {'w'})
-      if (a.has(c)) raise(3001, strf("HBuild: -%c (bigram and word-pair grammars) is not supported", c));
     if (a.positional().size() < 1) raise(3019, "HBuild: Word List file name expected");
     if (a.positional().size() < 2) raise(3019, "HBuild: output lattice file name expected");
     Dictionary words;
@@ -72,7 +70,14 @@ int main(int argc, char** argv) {
     } else {
       std::optional<std::pair<std::string, std::string>> bracket;
       if (a.has('t')) bracket = std::make_pair(a.str('t', 0), a.str('t', 1));
-      lat = build_word_loop(words, bracket);
+      if (a.has('w')) {
+        if (a.trace()) r.printf("Loading word-pair grammar %s\n", a.str('w').c_str());
+        WordPairGrammar g = read_word_pair(a.str('w'), words);
+        if (a.trace() & 1) r.printf("Word-pair grammar %s loaded\n", a.str('w').c_str());
+        lat = build_word_pair(g, bracket);
+      } else {
+        lat = build_word_loop(words, bracket);
+      }
     }
     SlfWriteOptions w;
     w.lm = true;

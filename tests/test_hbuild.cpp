@@ -129,9 +129,12 @@ J=2 S=2 E=3
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("not in dict"), std::string::npos) << r.err;
   EXPECT_FALSE(file_exists(tmp / "o.slf"));
-  r = t::run(t::tool("HBuild") + " -w lm " + tmp / "wl " + tmp / "o.slf");
+  r = t::run(t::tool("HBuild") + " -w lm -n lm " + tmp / "wl " + tmp / "o.slf");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("not supported"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Can only specifiy one of -m, -n, -w, -x"), std::string::npos) << r.err;
+  r = t::run(t::tool("HBuild") + " -w " + tmp / "nowp " + tmp / "wl " + tmp / "o.slf");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find(tmp / "nowp"), std::string::npos) << r.err;
   r = t::run(t::tool("HBuild") + " " + tmp / "missing " + tmp / "o.slf");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
