@@ -1,5 +1,6 @@
-// HBuild: build a word network from a word list (word loop) or flatten a
-// multi-level lattice (-x).
+// HBuild: build a word network from a word list (word loop), a back-off
+// bigram (-n), a matrix bigram (-m) or a word-pair grammar (-w), or flatten
+// a multi-level lattice (-x).
 #include "htkio/cmdline.h"
 #include "htkio/error.h"
 #include "lattice/hbuild.h"
