@@ -59,7 +59,9 @@ TEST(GSim, LabelsCoverEveryFrameInTheGrammarsShape) {
     EXPECT_EQ(c.labels.back().end, static_cast<int>(c.frames.size()));
     for (size_t i = 0; i < c.labels.size(); ++i) {
       EXPECT_LT(c.labels[i].start, c.labels[i].end) << c.name;
-      if (i) EXPECT_EQ(c.labels[i].start, c.labels[i - 1].end) << c.name;
+      if (i) {
+        EXPECT_EQ(c.labels[i].start, c.labels[i - 1].end) << c.name;
+      }
       // Every grasp is followed by its release.
       if (is_grasp(c.labels[i].label)) {
         ASSERT_LT(i + 1, c.labels.size());

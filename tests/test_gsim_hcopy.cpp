@@ -57,6 +57,8 @@ TEST(GSimHCopy, FeatureSetsFromCsvCaptures) {
         tactile_hits += mx > 5.0;
       }
     }
-    if (dims == 33) EXPECT_GT(tactile_hits, 20) << "the capture has contact frames";
+    if (dims == 33) {
+      EXPECT_GT(tactile_hits, 20) << "the capture has contact frames";
+    }
   }
 }

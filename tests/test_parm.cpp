@@ -39,7 +39,9 @@ TEST(ParmKind, StringsInHtkOrder) {
   EXPECT_EQ(kind_from_string("LPDELCEP"), LPCEPSTRA | HASDELTA);
   EXPECT_EQ(kind_from_string("ANON_D"), ANON | HASDELTA);
   for (ParmKind b = 0; b <= ANON; ++b)
-    if (b != LPDELCEP) EXPECT_EQ(kind_from_string(kind_to_string(b)), b);
+    if (b != LPDELCEP) {
+      EXPECT_EQ(kind_from_string(kind_to_string(b)), b);
+    }
 }
 
 TEST(ParmKind, UnknownIsError) {
