@@ -56,10 +56,8 @@ TEST(HBuild, BracketedLoopLanguage) {
   EXPECT_FALSE(accepts(lat, {"PoS"}));
 }
 
-TEST(HBuildTool, ExpandsMultiLevelLatticeAsHTK) {
-  t::TempDir tmp;
-  t::spit(tmp / "wl", kWords);
-  t::spit(tmp / "ml.slf", R"TXT(VERSION=1.0
+// A two-level lattice: SIL, the sub-lattice "grasp" (PoS | PoH), REL, SIL.
+const char* const kMultiLevel = R"TXT(VERSION=1.0
 SUBLAT=grasp
 N=4 L=4
 I=0 W=!NULL
@@ -79,7 +77,12 @@ I=3 W=SIL
 J=0 S=0 E=1 l=-1.0
 J=1 S=1 E=2
 J=2 S=2 E=3
-)TXT");
+)TXT";
+
+TEST(HBuildTool, ExpandsMultiLevelLatticeAsHTK) {
+  t::TempDir tmp;
+  t::spit(tmp / "wl", kWords);
+  t::spit(tmp / "ml.slf", kMultiLevel);
   auto r = t::run(t::tool("HBuild") + " -x " + tmp / "ml.slf " + tmp / "wl " + tmp / "o.slf");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(t::slurp(tmp / "o.slf"), R"TXT(VERSION=1.0
@@ -104,27 +107,7 @@ J=6     S=5    E=6    l=0.00
 TEST(HBuildTool, Errors) {
   t::TempDir tmp;
   t::spit(tmp / "wl", "PoS\n");
-  t::spit(tmp / "ml.slf", R"TXT(VERSION=1.0
-SUBLAT=grasp
-N=4 L=4
-I=0 W=!NULL
-I=1 W=PoS
-I=2 W=PoH
-I=3 W=!NULL
-J=0 S=0 E=1
-J=1 S=0 E=2
-J=2 S=1 E=3
-J=3 S=2 E=3
-.
-N=4 L=3
-I=0 W=SIL
-I=1 L=grasp
-I=2 W=REL
-I=3 W=SIL
-J=0 S=0 E=1 l=-1.0
-J=1 S=1 E=2
-J=2 S=2 E=3
-)TXT");
+  t::spit(tmp / "ml.slf", kMultiLevel);
   auto r = t::run(t::tool("HBuild") + " -x " + tmp / "ml.slf " + tmp / "wl " + tmp / "o.slf");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("not in dict"), std::string::npos) << r.err;
