@@ -12,11 +12,16 @@ using namespace ghtk;
 int main(int argc, char** argv) {
   return run_tool(argc, argv, hvite_tool_spec(), [](Args& a, Reporter& rep) {
     HViteOptions opt = hvite_options_from(a);
-    if (opt.n_toks > 1 && opt.n_trans == 1)
+    if (opt.n_toks > 1 && opt.lat_ext.empty() && opt.n_trans == 1)
       rep.warning(3230, "HVite: Performing nbest recognition with no nbest output");
+    if (opt.n_toks > 1 && !opt.lat_ext.empty() && opt.n_trans > 1)
+      rep.warning(3230, "HVite: Performing nbest recognition with 1-best and lattices output");
+    if (opt.n_toks <= 1 && !opt.lat_ext.empty())
+      rep.warning(3230, "HVite: lattices (-z) need several tokens (-n i, i > 1); none written");
     HVite hv(opt, a.config(), rep);
     if (a.has('R')) {
       if (!hv.network()) raise(3230, "HVite: streaming (-R) needs a network (-w file)");
+      if (opt.n_toks > 1) raise(3230, "HVite: streaming (-R) gives the 1-best only, not with -n");
       std::FILE* in = stdin;
       const auto& pos = a.positional();
       if (pos.size() > 2 && pos[2] != "-") {

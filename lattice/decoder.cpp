@@ -9,14 +9,6 @@ namespace ghtk {
 namespace {
 constexpr float kLSmall = -0.5e10f;
 constexpr float kLZero = -1.0e10f;
-
-// HTK keeps a pronunciation's probability as a float log (HDict NewPron).
-float log_pron_prob(const Pronunciation* p) {
-  if (!p) return 0.0f;
-  const float prob = static_cast<float>(p->prob);
-  if (prob >= 1e-6f && prob <= 1.0f) return static_cast<float>(std::log(prob));
-  return prob >= 0.0f && prob < 1e-6f ? -1.0e10f : 0.0f;
-}
 }  // namespace
 
 Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderOptions& opt)
@@ -42,7 +34,7 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
     const NetNode& nd = net.nodes[i];
     info_[i] = NodeInfo{nd.first_link, nd.num_links, nd.kind == NetNode::Hmm, nd.tr0,
                         nd.kind == NetNode::Word && (nd.pron || !nd.tag.empty()),
-                        nd.pron != nullptr, log_pron_prob(nd.pron) * pscale_};
+                        nd.pron != nullptr, (nd.pron ? nd.pron->log_prob() : 0.0f) * pscale_};
   }
   hmm_of_.assign(n, nullptr);
   for (int i = 0; i < n; ++i)
@@ -58,6 +50,16 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
   buf_.assign(maxn, null_tok());
   cache_ = models.make_cache();
   qsa_.reserve(n);
+  if (opt.n_toks > 1) {
+    ntok_ = opt.n_toks;
+    nrel_.assign(total, 1);
+    rel_.assign(static_cast<size_t>(total) * ntok_, rel_max());
+    buf_n_.assign(maxn, 1);
+    buf_rel_.assign(static_cast<size_t>(maxn) * ntok_, rel_max());
+    merge_tmp_.resize(ntok_);
+    pass_tmp_.resize(ntok_);
+    aux_.assign(n, 0);
+  }
 }
 
 float Decoder::outp(int state, const float* frame) {
@@ -69,6 +71,7 @@ float Decoder::outp(int state, const float* frame) {
 void Decoder::attach(int node) {
   Tok* t = toks(node);
   for (int k = 0; k < nslots_[node]; ++k) t[k] = null_tok();
+  if (ntok_) init_sets(node);
   max_[node] = kLZero;
   next_[node] = tail_;
   prev_[node] = prev_[tail_];
@@ -252,6 +255,7 @@ void Decoder::enter(int node, const Tok& src) {
 }
 
 void Decoder::step2(int node) {
+  if (ntok_) return step2_n(node);
   const NodeInfo& nd = info_[node];
   if (!nd.hmm)
     step_word2(node);
@@ -308,6 +312,7 @@ void Decoder::start() {
   cache_.reset();
   paths_.clear();
   aligns_.clear();
+  alts_.clear();
   gc_at_ = opt_.gc_records;
   emitted_ = -1;
   frame_ = 0;
@@ -320,7 +325,7 @@ void Decoder::start() {
   t.path = -1;
   max_[net_.initial] = 0.0f;
   gen_max_ = word_max_ = null_tok();
-  gen_thresh_ = word_thresh_ = kLSmall;
+  gen_thresh_ = word_thresh_ = nthresh_ = kLSmall;
   external_pass();
 }
 
@@ -330,7 +335,9 @@ void Decoder::process(const float* frame) {
   if (opt_.max_active > 0 && nact_ > opt_.max_active) prune_max_active();
   gen_max_ = word_max_ = null_tok();
   for (int n = next_[head_]; n != tail_; n = next_[n]) {
-    if (info_[n].hmm)
+    if (ntok_)
+      info_[n].hmm ? step_hmm1_n(n) : step_word1_n(n);
+    else if (info_[n].hmm)
       step_hmm1(n);
     else
       step_word1(n);
@@ -339,27 +346,43 @@ void Decoder::process(const float* frame) {
   if (word_thresh_ < kLSmall) word_thresh_ = kLSmall;
   gen_thresh_ = static_cast<float>(gen_max_.like - opt_.gen_beam);
   if (gen_thresh_ < kLSmall) gen_thresh_ = kLSmall;
+  if (ntok_) {
+    nthresh_ = static_cast<float>(gen_max_.like - opt_.n_beam);
+    if (nthresh_ < kLSmall / 2) nthresh_ = kLSmall / 2;
+  }
   external_pass();
-  if (paths_.size() + aligns_.size() > gc_at_) collect_garbage();
+  if (paths_.size() + aligns_.size() + alts_.size() > gc_at_) collect_garbage();
   tact_ += nact_;
 }
 
 // ---- record pools ----
 
-// Keeps only the path and alignment records some live token (or the
-// streaming output) still refers to, renumbering them in creation order.
+// Keeps only the path, alternative and alignment records some live token
+// (or the streaming output) still refers to, renumbering them in creation
+// order.
 void Decoder::collect_garbage() {
   std::vector<int>& pmark = remap_;
   pmark.assign(paths_.size(), 0);
-  std::vector<int> amark(aligns_.size(), 0);
+  std::vector<int> amark(aligns_.size(), 0), xmark(alts_.size(), 0);
+  std::vector<int> todo;
   auto mark_align = [&](int a) {
     while (a >= 0 && !amark[a]) amark[a] = 1, a = aligns_[a].prev;
   };
   auto mark_path = [&](int p) {
-    while (p >= 0 && !pmark[p]) {
-      pmark[p] = 1;
-      mark_align(paths_[p].align);
-      p = paths_[p].prev;
+    if (p >= 0) todo.push_back(p);
+    while (!todo.empty()) {
+      p = todo.back();
+      todo.pop_back();
+      while (p >= 0 && !pmark[p]) {
+        pmark[p] = 1;
+        mark_align(paths_[p].align);
+        for (int x = paths_[p].alt; x >= 0; x = alts_[x].next) {
+          xmark[x] = 1;
+          mark_align(alts_[x].align);
+          if (alts_[x].prev >= 0) todo.push_back(alts_[x].prev);
+        }
+        p = paths_[p].prev;
+      }
     }
   };
   auto mark_tok = [&](const Tok& t) {
@@ -367,10 +390,18 @@ void Decoder::collect_garbage() {
     mark_align(t.align);
   };
   for (int n = next_[head_]; n != tail_; n = next_[n])
-    for (int k = 0; k < nslots_[n]; ++k) mark_tok(toks(n)[k]);
+    for (int k = 0; k < nslots_[n]; ++k) {
+      mark_tok(toks(n)[k]);
+      if (!ntok_) continue;
+      const RelTok* r = rels(n) + k * ntok_;
+      for (int i = 0; i < nrels(n)[k]; ++i) {
+        mark_path(r[i].path);
+        mark_align(r[i].align);
+      }
+    }
   mark_tok(gen_max_);
   mark_path(emitted_);
-  int np = 0, na = 0;
+  int np = 0, na = 0, nx = 0;
   for (size_t a = 0; a < aligns_.size(); ++a) {
     if (!amark[a]) continue;
     AlignRec r = aligns_[a];
@@ -388,22 +419,43 @@ void Decoder::collect_garbage() {
     pmark[p] = ++np;
   }
   paths_.resize(np);
-  auto fix = [&](Tok& t) {
+  for (size_t x = 0; x < alts_.size(); ++x) {
+    if (!xmark[x]) continue;
+    AltRec r = alts_[x];
+    if (r.prev >= 0) r.prev = pmark[r.prev] - 1;
+    if (r.align >= 0) r.align = amark[r.align] - 1;
+    alts_[nx] = r;
+    xmark[x] = ++nx;
+  }
+  alts_.resize(nx);
+  for (PathRec& r : paths_)
+    if (r.alt >= 0) r.alt = xmark[r.alt] - 1;
+  for (AltRec& r : alts_)
+    if (r.next >= 0) r.next = xmark[r.next] - 1;
+  auto fix = [&](auto& t) {
     if (t.path >= 0) t.path = pmark[t.path] - 1;
     if (t.align >= 0) t.align = amark[t.align] - 1;
   };
   for (int n = next_[head_]; n != tail_; n = next_[n])
-    for (int k = 0; k < nslots_[n]; ++k) fix(toks(n)[k]);
+    for (int k = 0; k < nslots_[n]; ++k) {
+      fix(toks(n)[k]);
+      if (!ntok_) continue;
+      RelTok* r = rels(n) + k * ntok_;
+      for (int i = 0; i < nrels(n)[k]; ++i) fix(r[i]);
+    }
   fix(gen_max_);
   if (emitted_ >= 0) emitted_ = pmark[emitted_] - 1;
-  gc_at_ = std::max<size_t>(opt_.gc_records, 2 * (paths_.size() + aligns_.size()));
+  gc_at_ = std::max<size_t>(opt_.gc_records, 2 * (paths_.size() + aligns_.size() + alts_.size()));
 }
 
-// ---- traceback ----
+// ---- alignments ----
 
-void Decoder::align_segments(const PathRec* path, int align, double like, WordArc& arc) const {
+// A word's alignment records (newest first) as segments in time order;
+// like is the word's score at its end, prev_path the word before it.
+void Decoder::align_segments(int end_frame, int prev_path, int align, double like,
+                             std::vector<AlignSeg>& out) const {
   std::vector<AlignSeg> segs;
-  int frame = path->frame;
+  int frame = end_frame;
   const AlignRec* pr = nullptr;
   for (int a = align; a >= 0; a = aligns_[a].prev) {
     const AlignRec& al = aligns_[a];
@@ -432,51 +484,16 @@ void Decoder::align_segments(const PathRec* path, int align, double like, WordAr
     AlignSeg seg;
     seg.state = -1;
     seg.hmm = net_.nodes[pr->node].hmm;
-    if (path->prev >= 0) {
-      seg.frames = pr->frame - paths_[path->prev].frame;
-      seg.like = pr->like - paths_[path->prev].like;
+    if (prev_path >= 0) {
+      seg.frames = pr->frame - paths_[prev_path].frame;
+      seg.like = pr->like - paths_[prev_path].like;
     } else {
       seg.frames = pr->frame;
       seg.like = pr->like;
     }
     segs.push_back(seg);
   }
-  arc.align.assign(segs.rbegin(), segs.rend());
-}
-
-void Decoder::trace_arcs(const Tok& end, DecodeResult& res) const {
-  std::vector<const PathRec*> chain;
-  for (int p = end.path; p >= 0; p = paths_[p].prev) chain.push_back(&paths_[p]);
-  std::reverse(chain.begin(), chain.end());
-  PathRec last{end.path, net_.final, frame_, end.align, 0, end.lm, end.like};
-  chain.push_back(&last);
-  res.arcs.clear();
-  for (size_t k = 0; k < chain.size(); ++k) {
-    const PathRec& p = *chain[k];
-    const bool is_final = k + 1 == chain.size();
-    const Pronunciation* pron = is_final ? nullptr : net_.nodes[p.node].pron;
-    WordArc arc;
-    arc.pron = pron;
-    arc.is_final = is_final;
-    arc.end_frame = p.frame;
-    double prlk = 0.0;
-    if (p.prev >= 0) {
-      arc.start_frame = paths_[p.prev].frame;
-      prlk = paths_[p.prev].like;
-    }
-    float wp = pron ? wordpen_ : 0.0f;
-    // Single precision, rounded where HTK's LatFromPaths rounds.
-    float ac = static_cast<float>(p.like - prlk - p.lm * scale_ - wp);
-    if (pron) {
-      ac -= log_pron_prob(pron) * pscale_;
-      arc.prlike = log_pron_prob(pron);
-    }
-    arc.aclike = ac;
-    arc.lmlike = p.lm;
-    arc.like = p.like;
-    if (p.align >= 0) align_segments(&p, p.align, p.like - p.lm * scale_ - wp, arc);
-    res.arcs.push_back(std::move(arc));
-  }
+  out.assign(segs.rbegin(), segs.rend());
 }
 
 DecodeResult Decoder::finish(bool force) {
@@ -484,12 +501,19 @@ DecodeResult Decoder::finish(bool force) {
   res.frames = frame_;
   res.total_active = tact_;
   const int fin = net_.final;
+  const Tok* end = nullptr;
+  int end_n = 1;
+  const RelTok* end_set = nullptr;
   if (active_[fin] && toks(fin)[1].path >= 0) {
     res.survived = true;
-    trace_arcs(toks(fin)[1], res);
+    end = &toks(fin)[1];
+    if (ntok_) end_n = nrels(fin)[1], end_set = rels(fin) + ntok_;
   } else if (force && gen_max_.like > kLSmall) {
-    trace_arcs(gen_max_, res);
+    end = &gen_max_;
   }
+  if (!end) return res;
+  build_lattice(*end, end_n, end_set, res.lattice);
+  res.arcs = path_arcs(res.lattice, first_arc_path(res.lattice));
   return res;
 }
 

@@ -1,5 +1,5 @@
 // Token-passing Viterbi decoding over an expanded network, following
-// HTK 3.4.1's HRec (one token per state): a list of active node instances
+// HTK 3.4.1's HRec: a list of active node instances
 // kept in propagation order, an internal pass that steps every HMM one
 // frame, then an external pass that prunes and passes exit tokens along
 // the network links (through word ends and tee models within the frame).
@@ -15,6 +15,11 @@
 // and alignment records live in pools that are compacted when they grow.
 // One Decoder decodes one utterance at a time; several Decoders may share
 // a Network and DecoderModels across threads.
+//
+// With n_toks > 1 (HVite -n) each state holds a set of up to n_toks tokens
+// with distinct word histories (HTK's TokenSet of relative tokens, merged
+// as TokSetMerge does); word ends then record the alternatives, and the
+// result carries the word lattice they form (decoder_nbest.cpp).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -22,6 +27,7 @@
 
 #include "lattice/decoder_models.h"
 #include "lattice/network.h"
+#include "lattice/word_lattice.h"
 
 namespace ghtk {
 
@@ -34,38 +40,19 @@ struct DecoderOptions {
   double pr_scale = 1.0;      // -r
   bool states = false;        // -f: keep state alignment
   bool models = false;        // -m: keep model alignment
+  int n_toks = 0;             // -n i: tokens per state (0 or 1: one token)
+  double n_beam = 1.0e10;     // beam for the non-best tokens of a set (HVite: the -t beam)
   // Path and alignment records kept before unreferenced ones are
   // reclaimed (the pool then grows to twice what survives).
   size_t gc_records = 1 << 16;
-};
-
-// One state or model segment of a word (HTK LAlign).
-struct AlignSeg {
-  int state = 0;     // HTK state number (2..N-1), or -1 for a model segment
-  int hmm = -1;      // model index
-  int frames = 0;    // duration in frames
-  double like = 0;   // log likelihood of the segment
-};
-
-// One arc of the best path (HTK's lattice from the traceback): the word,
-// where it ends and its scores. The last arc of a result leads to the
-// network's final node and carries no word (pron == nullptr, is_final).
-struct WordArc {
-  const Pronunciation* pron = nullptr;
-  bool is_final = false;
-  int start_frame = 0, end_frame = 0;
-  double aclike = 0;   // acoustic log likelihood
-  double lmlike = 0;   // unscaled LM log probability of the arcs crossed
-  double prlike = 0;   // log pronunciation probability
-  double like = 0;     // total path score at the end of the word
-  std::vector<AlignSeg> align;  // in time order (with -f / -m)
 };
 
 struct DecodeResult {
   bool survived = false;     // a token reached the final node
   int frames = 0;
   int64_t total_active = 0;  // sum over frames of active instances (HTK tact)
-  std::vector<WordArc> arcs;
+  std::vector<WordArc> arcs;  // the best path
+  WordLattice lattice;        // its words; with n_toks > 1 every recorded alternative
 };
 
 // A word made final during streaming: every surviving token shares it.
@@ -108,6 +95,22 @@ class Decoder {
     int depth;
     float lm;
     double like;
+    int alt = -1;  // first alternative (N-best), index in alts_
+  };
+  // N-best: a further token that reached a word end (HTK NxtPath).
+  struct AltRec {
+    int prev;    // its word history
+    double like;
+    float lm;
+    int align;
+    int next;    // next alternative of the same word end, -1 none
+  };
+  // N-best: a token of a set, its score relative to the set's best (HTK RelToken).
+  struct RelTok {
+    float like;
+    float lm;
+    int path;
+    int align;
   };
   struct AlignRec {
     int prev;
@@ -117,6 +120,8 @@ class Decoder {
     double like;
   };
   static constexpr Tok null_tok() { return Tok{-1.0e10, 0.0f, -1, -1}; }
+  static constexpr RelTok rel_max() { return RelTok{0.0f, 0.0f, -1, -1}; }
+  static constexpr RelTok rel_null() { return RelTok{-1.0e10f, 0.0f, -1, -1}; }
 
   Tok* toks(int node) { return tok_.data() + tok_base_[node]; }
   int exit_slot(int node) const { return nslots_[node] - 1; }
@@ -137,8 +142,25 @@ class Decoder {
   void prune_max_active();
   int new_align(int node, int state, double like, int frame, int prev);
   void collect_garbage();
-  void trace_arcs(const Tok& end, DecodeResult& res) const;
-  void align_segments(const PathRec* path, int align, double like, WordArc& arc) const;
+  void align_segments(int end_frame, int prev_path, int align, double like,
+                      std::vector<AlignSeg>& out) const;
+
+  // N-best token sets (decoder_nbest.cpp).
+  RelTok* rels(int node) { return rel_.data() + static_cast<size_t>(tok_base_[node]) * ntok_; }
+  int* nrels(int node) { return nrel_.data() + tok_base_[node]; }
+  void init_sets(int node);
+  void merge(Tok& res, int& res_n, RelTok* res_set, const Tok& cmp, int src_n,
+             const RelTok* src_set);
+  int last_word_node(int path) const;
+  void align_all(int node, int state, double like, int frame, Tok& tok, int n, RelTok* set);
+  void gather_n(const DecoderHmm& h, int node, int j, Tok& res, int& res_n, RelTok* res_set);
+  void step_hmm1_n(int node);
+  void step_hmm2_n(int node);
+  void step_word1_n(int node);
+  void step_word2_n(int node);
+  void step2_n(int node);
+  void enter_n(int node, const Tok& src, int src_n, const RelTok* src_set);
+  void build_lattice(const Tok& end, int end_n, const RelTok* end_set, WordLattice& lat) const;
 
   const Network& net_;
   const DecoderModels& models_;
@@ -178,6 +200,16 @@ class Decoder {
   size_t gc_at_ = 0;
   std::vector<float> qsa_;
   std::vector<int> remap_;
+
+  // N-best state: ntok_ relative tokens per slot, nrel_ of them in use.
+  int ntok_ = 0;  // 0: one token per state
+  float nthresh_ = -0.5e10f;
+  std::vector<int> nrel_;
+  std::vector<RelTok> rel_;
+  std::vector<int> buf_n_;
+  std::vector<RelTok> buf_rel_, merge_tmp_, pass_tmp_;
+  std::vector<int> aux_, merge_nodes_;
+  std::vector<AltRec> alts_;
 
   int emitted_ = -1;        // last path record returned by take_final_words
   std::vector<int> scratch_;

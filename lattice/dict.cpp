@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 
@@ -11,6 +12,12 @@
 #include "lattice/slf.h"
 
 namespace ghtk {
+
+float Pronunciation::log_prob() const {
+  const float p = static_cast<float>(prob);
+  if (p >= 1e-6f && p <= 1.0f) return static_cast<float>(std::log(static_cast<double>(p)));
+  return p >= 0.0f && p < 1e-6f ? -1.0e10f : 0.0f;
+}
 
 namespace {
 

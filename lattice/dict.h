@@ -16,6 +16,9 @@ struct Pronunciation {
   std::vector<std::string> units;
   // What a recogniser prints for this pronunciation ("" for "[]").
   const std::string& output() const { return has_outsym ? outsym : word; }
+  // The log probability as HTK keeps it (HDict NewPron): a float log,
+  // LZERO below 1e-6, 0 for values out of range.
+  float log_prob() const;
 };
 
 class Dictionary {

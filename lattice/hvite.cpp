@@ -8,6 +8,7 @@
 
 #include "hmmdefs/mmf.h"
 #include "htkio/error.h"
+#include "htkio/files.h"
 #include "htkio/parm.h"
 #include "htkio/strings.h"
 #include "lattice/hvite_labels.h"
@@ -223,7 +224,30 @@ bool HVite::decode(const std::string& file, const Network& net, FileOutcome& out
   sc.states = opt_.dec.states;
   sc.models = opt_.dec.models;
   sc.period = obs.sample_period;
-  out.labels = transcription_from_result(res, m, sc);
+  if (opt_.dec.n_toks > 1) {
+    if (!opt_.lat_ext.empty()) {
+      LatticeHeader head;
+      head.utterance = file;
+      head.lmname = opt_.net_file;
+      head.vocab = opt_.dict_file;
+      head.period = obs.sample_period;
+      head.model_level = opt_.dec.models;
+      out.lattice_text = format_hvite_lattice(res.lattice, m, opt_.lat_fields, head);
+      out.lattice_name = make_output_name(file, opt_.lab_dir, opt_.lat_ext);
+      out.has_lattice = true;
+    }
+    // With lattices written, HTK writes the best transcription only.
+    const int n = opt_.lat_ext.empty() ? opt_.n_trans : 1;
+    out.labels = Transcription();
+    for (const auto& path : best_paths(res.lattice, n)) {
+      DecodeResult one;
+      one.arcs = path_arcs(res.lattice, path);
+      Transcription t = transcription_from_result(one, m, sc);
+      out.labels.alternatives.push_back(std::move(t.alternatives.front()));
+    }
+  } else {
+    out.labels = transcription_from_result(res, m, sc);
+  }
   if (opt_.has_lab_form) format_transcription(out.labels, opt_.lab_form, sc);
   out.has_labels = true;
   out.label_name = make_label_name(file);
@@ -246,6 +270,7 @@ void HVite::run(const std::vector<std::string>& files) {
     rep_.print(o.log);
     rep_.flush();
     for (const auto& w : o.warnings) err_rep.warning(w.first, w.second);
+    if (o.has_lattice) write_file_atomic(o.lattice_name, o.lattice_text, 3211);
     if (!o.has_labels) return;
     if (mlf)
       mlf->add(o.label_name, o.labels);

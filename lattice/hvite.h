@@ -14,6 +14,7 @@
 #include "htkio/report.h"
 #include "lattice/decoder.h"
 #include "lattice/dict.h"
+#include "lattice/hvite_lattice.h"
 #include "lattice/network.h"
 
 namespace ghtk {
@@ -39,9 +40,10 @@ struct HViteOptions {
   int threads = 1;                // -j
   double beam_inc = 0.0, beam_lim = 1.0e10;  // -t f inc lim (alignment retries)
   bool force_out = false;         // HREC: FORCEOUT
-  // -n i [N]: tokens per state and N-best count. The decoder keeps one
-  // token per state; its 1-best is what HTK's -n i writes for N = 1.
+  // -n i [N]: tokens per state and the number of transcriptions to write.
   int n_toks = 0, n_trans = 1;
+  std::string lat_ext;            // -z: lattice files (written with -n i > 1, as HTK)
+  LatticeFields lat_fields;       // -q
 };
 
 // What decoding one file produced: the summary text HTK prints for it and
@@ -51,6 +53,8 @@ struct FileOutcome {
   bool has_labels = false;
   std::string label_name;  // MakeFN(data file, -l dir, -y ext)
   Transcription labels;
+  bool has_lattice = false;
+  std::string lattice_name, lattice_text;  // -z
   std::vector<std::pair<int, std::string>> warnings;  // (code, text), printed on stderr
 };
 

@@ -15,8 +15,11 @@ double frame_seconds(int64_t period) { return static_cast<double>(period) / 1.0e
 double frame_time(int frame, int64_t period) { return frame * frame_seconds(period) * 1.0e7; }
 int64_t printed(double t) { return static_cast<int64_t>(std::nearbyint(t)); }
 
+// HTK's LArcTotLMLike: the scaled LM score in single precision, plus the
+// word penalty.
 double total_lm(const WordArc& a, const LabelScoring& sc) {
-  return a.lmlike * sc.lm_scale + (a.pron ? sc.word_pen : 0.0);
+  const float lm = static_cast<float>(a.lmlike) * static_cast<float>(sc.lm_scale);
+  return static_cast<double>(lm) + (a.pron ? static_cast<float>(sc.word_pen) : 0.0);
 }
 
 // HTK keeps arc and label scores in single precision.

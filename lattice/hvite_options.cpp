@@ -23,6 +23,7 @@ ToolSpec hvite_tool_spec() {
       {'n', "i|f", "i [N]", "N-best recognition (using i tokens)", "off"},
       {'o', "s", "s", "output label formating NCSTWMX", "none"},
       {'p', "f", "f", "inter model trans penalty (log)", "0.0"},
+      {'q', "s", "s", "output lattice formating ABtvaldmnr", "tvaldmn"},
       {'r', "f", "f", "pronunciation prob scale factor", "1.0"},
       {'s', "f", "f", "grammar scale factor", "1.0"},
       {'t', "f|ff", "f [f f]", "set pruning threshold", "0.0"},
@@ -31,6 +32,7 @@ ToolSpec hvite_tool_spec() {
       {'w', "|s", "[s]", "recognise from network", "off"},
       {'x', "s", "s", "extension for hmm files", "none"},
       {'y', "s", "s", "output label file extension", "rec"},
+      {'z', "s", "s", "generate lattices with extension s", "off"},
       {'R', "s", "s", "recognise a stream, format s", "off"},
       standard_option('G'),
       standard_option('H'),
@@ -45,8 +47,7 @@ ToolSpec hvite_tool_spec() {
       " (or a data file named after the HMM list) as HTK parameter data (htk)\n"
       " or text rows (text); each word is printed as \"start end word score\"\n"
       " as soon as every surviving token agrees on it, then \".\" at the end.\n"
-      " -n i gives the 1-best path (as HTK with N = 1); N-best lists (N > 1)\n"
-      " and lattices (-z) are not supported.\n";
+      " -R cannot be combined with -n.\n";
   return spec;
 }
 
@@ -72,11 +73,11 @@ HViteOptions hvite_options_from(const Args& a) {
         raise(5022, strf("GetChkedInt: %ld out of range in option -n [1..10000]", *v));
       o.n_trans = static_cast<int>(*v);
     }
-    // Only the best path exists in our single-token decoder: refuse
-    // rather than write fewer alternatives than asked for.
-    if (o.n_trans > 1) raise(3230, "HVite: N-best output (-n i N with N > 1) is not supported");
+    d.n_toks = o.n_toks;
   }
   if (a.has('o')) o.lab_form = a.str('o'), o.has_lab_form = true;
+  if (a.has('q')) o.lat_fields = LatticeFields::from_letters(a.str('q'));
+  if (a.has('z')) o.lat_ext = a.str('z');
   if (a.has('p')) d.word_pen = a.checked_real('p', -1000.0, 1000.0);
   if (a.has('r')) d.pr_scale = a.checked_real('r', 0.0, 1000.0);
   if (a.has('s')) d.lm_scale = a.checked_real('s', 0.0, 1000.0);
@@ -93,6 +94,7 @@ HViteOptions hvite_options_from(const Args& a) {
       if (o.beam_lim < d.gen_beam + o.beam_inc) o.beam_lim = d.gen_beam, o.beam_inc = 0.0;
     }
   }
+  d.n_beam = d.gen_beam;  // HTK: the non-best tokens' beam is the first -t beam
   if (a.has('u')) d.max_active = static_cast<int>(a.checked_int('u', 0, 100000));
   if (a.has('v')) {
     d.word_beam = a.checked_real('v', 0.0, 1.0e20);

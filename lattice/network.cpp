@@ -88,6 +88,7 @@ class Builder {
       w.kind = NetNode::Word;
       w.tr0 = true;
       w.pron = p;
+      w.pron_num = static_cast<int>(p - prons->data()) + 1;
       w.tag = ln.tag.value_or("");
       w.lattice_node = li;
       // Model nodes first (in unit order), then the word end.

@@ -33,6 +33,7 @@ struct NetNode {
   bool wd0 = false;  // HMM whose exit reaches a word-end in the same frame
   int hmm = -1;      // model index (Hmm nodes)
   const Pronunciation* pron = nullptr;  // Word nodes; nullptr for !NULL
+  int pron_num = 1;                     // pron's number among its word's (SLF v=)
   std::string tag;                      // SLF s= of the lattice node
   int first_link = 0, num_links = 0;
   int lattice_node = -1;                // SLF node it came from (-1: initial/final)

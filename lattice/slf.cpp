@@ -281,7 +281,7 @@ Lattice read_one(FieldReader& in, const std::vector<Lattice>& known) {
       if (link_seen[n]) in.fail(8251, strf("Duplicate info for arc %ld", n));
       SlfLink& link = lat.links[n];
       long s = -1, e = -1;
-      int v = 0;
+      int v = -1;
       std::optional<std::string> word;
       while (in.next(name, del) == FieldReader::kName) {
         switch (name[0]) {
@@ -384,6 +384,18 @@ void put_float(std::string& out, char field, double v, bool bin, const char* for
   out += ' ';
 }
 
+void put_node_word(std::string& out, const SlfNode& n, const SlfWriteOptions& opt) {
+  if (n.sublat) {
+    out += strf("L=%-19s ", slf_escape(*n.sublat).c_str());
+  } else if (n.no_word) {
+    out += strf("W=%-19s ", "!NULL");
+  } else {
+    out += strf("W=%-19s ", slf_escape(n.word).c_str());
+    if (opt.variants && n.variant >= 0) put_int(out, 'v', n.variant, opt.binary, "%-2d");
+    if (opt.tags && n.tag) out += strf("s=%-19s ", slf_escape(*n.tag).c_str());
+  }
+}
+
 // WriteOneLattice: nodes (sorted by time), then links (by end, then start).
 void write_one(std::string& out, const Lattice& lat, const SlfWriteOptions& opt,
                bool with_sublat_header) {
@@ -396,19 +408,12 @@ void write_one(std::string& out, const Lattice& lat, const SlfWriteOptions& opt,
   auto t = [&](int i) { return lat.nodes[i].time < 0 ? 0.0 : lat.nodes[i].time; };
   if (opt.sort) std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return t(a) < t(b); });
   for (size_t i = 0; i < nn; ++i) rank[order[i]] = static_cast<int>(i);
-  for (size_t i = 0; i < nn; ++i) {
+  const bool node_lines = opt.times || !opt.words_on_links;
+  for (size_t i = 0; i < nn && node_lines; ++i) {
     const SlfNode& n = lat.nodes[order[i]];
     put_int(out, 'I', static_cast<long>(i), opt.binary, "%-4d");
     if (opt.times) put_float(out, 't', t(order[i]) / lat.tscale, opt.binary, "%-5.2f");
-    if (n.sublat) {
-      out += strf("L=%-19s ", slf_escape(*n.sublat).c_str());
-    } else {
-      out += strf("W=%-19s ", slf_escape(n.word).c_str());
-      if (opt.variants && n.variant > 0 && n.word != "!NULL")
-        put_int(out, 'v', n.variant, opt.binary, "%-2d");
-      if (opt.tags && n.tag && n.word != "!NULL")
-        out += strf("s=%-19s ", slf_escape(*n.tag).c_str());
-    }
+    if (!opt.words_on_links) put_node_word(out, n, opt);
     out += '\n';
   }
   std::vector<int> lorder(na);
@@ -428,6 +433,11 @@ void write_one(std::string& out, const Lattice& lat, const SlfWriteOptions& opt,
     put_int(out, 'J', static_cast<long>(i), opt.binary, "%-5d");
     put_int(out, 'S', rank[l.start], opt.binary, "%-4d");
     put_int(out, 'E', rank[l.end], opt.binary, "%-4d");
+    if (opt.words_on_links) {
+      const SlfNode& e = lat.nodes[l.end];
+      out += strf("W=%-19s ", e.no_word ? "!NULL" : slf_escape(e.word).c_str());
+      if (opt.variants && e.variant >= 0) put_int(out, 'v', e.variant, opt.binary, "%-2d");
+    }
     if (opt.acoustic) put_float(out, 'a', to_base(lat.base, l.acoustic), opt.binary, "%-9.2f");
     if (opt.lm) {
       if (lat.lmname.empty())  // "+ 0.0" as HTK's "+ wdpenalty": no "-0.00"

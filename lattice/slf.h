@@ -15,10 +15,13 @@ namespace ghtk {
 
 struct SlfNode {
   std::string word = "!NULL";            // W=, "!NULL" for null nodes
-  int variant = 0;                       // v= (HTK counts from 1); 0 = not given
+  int variant = -1;                      // v= (HTK counts from 1); -1 = not given
   double time = -1;                      // t= in seconds; < 0 = not given
   std::optional<std::string> sublat;     // L= name of a sub-lattice
   std::optional<std::string> tag;        // s= semantic tag
+  // No word at all (a decoder lattice's start and end): written as !NULL
+  // without v= or s=, as HTK writes its NULL word.
+  bool no_word = false;
   bool is_null() const { return !sublat && word == "!NULL"; }
 };
 
@@ -58,6 +61,7 @@ struct Lattice {
 struct SlfWriteOptions {
   bool times = false, variants = false, tags = false;
   bool lm = false, acoustic = false, pron = false, align = false;
+  bool words_on_links = false;  // W= (and v=) on links, nodes only with times (HTK ALABS)
   bool sort = true;  // HTK sorts nodes by time and links by end then start
   bool binary = false;  // numeric fields as NAME~ and 4 big-endian bytes (HParse -b)
 };

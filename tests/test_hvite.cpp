@@ -174,12 +174,7 @@ TEST(HVite, TeeModelsPronunciationProbsAndOutputSymbolsAsHtk) {
   // An "sp" tee model (1 emitting state, copied from SIL's third state,
   // entry->exit 0.3) after some words; GARB with two weighted
   // pronunciations; REL printed as RELEASE, SIL printed as nothing.
-  std::string mmf = slurp(golden("htk/hmm10/hmmdefs"));
-  std::string sil = mmf.substr(mmf.find("~h \"SIL\""));
-  std::string st = sil.substr(sil.find("<STATE> 3"), sil.find("<STATE> 4") - sil.find("<STATE> 3"));
-  st.replace(0, 9, "<STATE> 2");
-  spit(d.tmp / "hmmdefs", mmf + "~h \"sp\"\n<BEGINHMM>\n<NUMSTATES> 3\n" + st +
-                              "<TRANSP> 3\n 0 0.7 0.3\n 0 0.6 0.4\n 0 0 0\n<ENDHMM>\n");
+  spit(d.tmp / "hmmdefs", golden_models_with_sp());
   spit(d.tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
   spit(d.tmp / "dict",
        "Add Add sp\nCMF CMF\nGARB 0.7 GARB\nGARB 0.3 GARB sp\nLat Lat\nPE PE\nPMF PMF sp\n"

@@ -189,7 +189,6 @@ TEST(HViteErrors, BadTokenAndNBestCounts) {
       {"-n x", "ERROR [+5021]"},
       {"-n 4 0", "ERROR [+5022]  GetChkedInt: 0 out of range in option -n [1..10000]"},
       {"-n 4 2.5", "ERROR [+5021]  GetChkedInt: Integer Arg Required for n option"},
-      {"-n 4 5", "ERROR [+3230]  HVite: N-best output (-n i N with N > 1) is not supported"},
   };
   for (const auto& [opts, msg] : cases) {
     RunResult r = d.recognise(opts, d.tmp / "one.scp");

@@ -14,9 +14,9 @@ using namespace ghtk::test;
 namespace {
 
 std::string hvite_stream(const std::string& fmt, const std::string& input, const TempDir& tmp,
-                         ghtk::test::RunResult* res = nullptr) {
+                         ghtk::test::RunResult* res = nullptr, const std::string& opts = "") {
   std::string h = golden("htk");
-  RunResult r = run(tool("HVite") + " -R " + fmt + " -t 3000 -C " + h + "/config -H " + h +
+  RunResult r = run(tool("HVite") + " -R " + fmt + " -t 3000 " + opts + " -C " + h + "/config -H " + h +
                         "/hmm10/hmmdefs -w " + h + "/grasp.slf " + h + "/dict " + h +
                         "/models.lst < " + input,
                     tmp.path());
@@ -64,4 +64,10 @@ TEST(Stream, BadInputIsAnError) {
   hvite_stream("wav", tmp / "bad.txt", tmp, &r);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("stream format must be htk or text"), std::string::npos) << r.err;
+  // The stream gives the 1-best as it goes: no N-best lists.
+  hvite_stream("htk", golden("corpus/data/u1_test_002.usr"), tmp, &r, "-n 4 2");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ERROR [+3230]  HVite: streaming (-R) gives the 1-best only, not with -n"),
+            std::string::npos)
+      << r.err;
 }

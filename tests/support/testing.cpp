@@ -55,4 +55,13 @@ TempDir::~TempDir() {
   }
 }
 
+std::string golden_models_with_sp() {
+  std::string mmf = slurp(golden("htk/hmm10/hmmdefs"));
+  std::string sil = mmf.substr(mmf.find("~h \"SIL\""));
+  std::string st = sil.substr(sil.find("<STATE> 3"), sil.find("<STATE> 4") - sil.find("<STATE> 3"));
+  st.replace(0, 9, "<STATE> 2");
+  return mmf + "~h \"sp\"\n<BEGINHMM>\n<NUMSTATES> 3\n" + st +
+         "<TRANSP> 3\n 0 0.7 0.3\n 0 0.6 0.4\n 0 0 0\n<ENDHMM>\n";
+}
+
 }  // namespace ghtk::test

@@ -41,6 +41,10 @@ HtkError expect_htk_error(F&& f) {
   return HtkError(0, "none");
 }
 
+// The golden final models (htk/hmm10/hmmdefs) plus an "sp" tee model: one
+// emitting state, a copy of SIL's third state, entry->exit 0.3.
+std::string golden_models_with_sp();
+
 // A fresh empty directory under the system temp dir, removed at exit of
 // the test unless GHTK_KEEP_TMP is set.
 class TempDir {
