@@ -37,6 +37,7 @@ ToolSpec hvite_tool_spec() {
       standard_option('G'),
       standard_option('H'),
       standard_option('I'),
+      {'J', "s|s", "dir [ext]", "Set input transform dir (unused)", "none"},
       standard_option('L'),
       standard_option('X'),
   };
@@ -47,7 +48,9 @@ ToolSpec hvite_tool_spec() {
       " (or a data file named after the HMM list) as HTK parameter data (htk)\n"
       " or text rows (text); each word is printed as \"start end word score\"\n"
       " as soon as every surviving token agrees on it, then \".\" at the end.\n"
-      " -R cannot be combined with -n.\n";
+      " -R cannot be combined with -n.\n"
+      " -J is accepted as in HTK scripts; as in HTK, no input transform is\n"
+      " applied without -k (adaptation is not supported).\n";
   return spec;
 }
 

@@ -223,3 +223,12 @@ TEST(HVite, TokensPerStateKeepTheOneBestAsHtk) {
   ASSERT_EQ(one.status, 0) << one.err;
   EXPECT_EQ(d.out("one.mlf"), slurp(golden("htk/rec.mlf")));
 }
+
+// HTK scripts often pass -J for adaptation; without -k HTK applies no
+// transform, so the output is the plain recognition.
+TEST(HVite, InputTransformDirIsAcceptedAndUnused) {
+  GraspDir d;
+  RunResult r = d.recognise("-J xforms mllr -i rec.mlf");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(d.out("rec.mlf"), slurp(golden("htk/rec.mlf")));
+}
