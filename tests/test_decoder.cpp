@@ -1,6 +1,7 @@
 // The decoder as a library: the grasp network's shape as HTK builds it,
 // results identical to HTK's rec.mlf, streaming finality (traceback
-// convergence) and record garbage collection that changes nothing.
+// convergence) and record garbage collection that changes nothing, for
+// one token per state and for N-best token sets.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -13,6 +14,7 @@
 #include "htkio/parm.h"
 #include "lattice/decoder.h"
 #include "lattice/hvite_labels.h"
+#include "lattice/hvite_lattice.h"
 #include "lattice/network.h"
 #include "lattice/slf.h"
 #include "support/testing.h"
@@ -176,6 +178,36 @@ TEST(Decoder, GarbageCollectionChangesNothing) {
     EXPECT_GT(streamed.size(), 10u);
     return format_label_text(transcription_from_result(r, *g.models, sc)) + "|" +
            std::to_string(streamed.size());
+  };
+  EXPECT_EQ(decode(16, true), decode(size_t(1) << 40, true));
+  EXPECT_EQ(decode(16, false), decode(size_t(1) << 40, false));
+}
+
+TEST(Decoder, GarbageCollectionKeepsNBestLatticesIntact) {
+  Grasp g;
+  Observations o = g.data("u2_test_002");
+  auto decode = [&](size_t gc, bool states) {
+    DecoderOptions opt;
+    opt.gc_records = gc;
+    opt.states = states;
+    opt.n_toks = 4;
+    opt.gen_beam = opt.n_beam = 300;
+    Decoder dec(g.net, *g.models, opt);
+    dec.start();
+    for (int rep = 0; rep < 2; ++rep)
+      for (int t = 0; t < o.frames(); ++t) dec.process(o.data.row(t).data());
+    DecodeResult r = dec.finish();
+    EXPECT_TRUE(r.survived);
+    EXPECT_GT(r.lattice.arcs.size(), 2 * r.arcs.size());  // alternatives were kept
+    std::string text = format_hvite_lattice(r.lattice, *g.models, LatticeFields(), LatticeHeader());
+    LabelScoring sc;
+    sc.states = states;
+    for (const auto& path : best_paths(r.lattice, 3)) {
+      DecodeResult one;
+      one.arcs = path_arcs(r.lattice, path);
+      text += format_label_text(transcription_from_result(one, *g.models, sc));
+    }
+    return text;
   };
   EXPECT_EQ(decode(16, true), decode(size_t(1) << 40, true));
   EXPECT_EQ(decode(16, false), decode(size_t(1) << 40, false));
