@@ -59,6 +59,7 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
     merge_tmp_.resize(ntok_);
     pass_tmp_.resize(ntok_);
     aux_.assign(n, 0);
+    merge_nodes_.resize(ntok_);
   }
 }
 

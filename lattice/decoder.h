@@ -111,6 +111,7 @@ class Decoder {
     float lm;
     int path;
     int align;
+    int word;  // the network node of the path's last real word (-1 none)
   };
   struct AlignRec {
     int prev;
@@ -120,8 +121,8 @@ class Decoder {
     double like;
   };
   static constexpr Tok null_tok() { return Tok{-1.0e10, 0.0f, -1, -1}; }
-  static constexpr RelTok rel_max() { return RelTok{0.0f, 0.0f, -1, -1}; }
-  static constexpr RelTok rel_null() { return RelTok{-1.0e10f, 0.0f, -1, -1}; }
+  static constexpr RelTok rel_max() { return RelTok{0.0f, 0.0f, -1, -1, -1}; }
+  static constexpr RelTok rel_null() { return RelTok{-1.0e10f, 0.0f, -1, -1, -1}; }
 
   Tok* toks(int node) { return tok_.data() + tok_base_[node]; }
   int exit_slot(int node) const { return nslots_[node] - 1; }
@@ -151,7 +152,6 @@ class Decoder {
   void init_sets(int node);
   void merge(Tok& res, int& res_n, RelTok* res_set, const Tok& cmp, int src_n,
              const RelTok* src_set);
-  int last_word_node(int path) const;
   void align_all(int node, int state, double like, int frame, Tok& tok, int n, RelTok* set);
   void gather_n(const DecoderHmm& h, int node, int j, Tok& res, int& res_n, RelTok* res_set);
   void step_hmm1_n(int node);

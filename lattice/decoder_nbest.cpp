@@ -24,12 +24,6 @@ void Decoder::init_sets(int node) {
   }
 }
 
-int Decoder::last_word_node(int path) const {
-  for (int p = path; p >= 0; p = paths_[p].prev)
-    if (info_[paths_[p].node].pron) return paths_[p].node;
-  return -1;
-}
-
 // cmp (with the relative tokens of its set) merged into res. When equal,
 // the new token wins, as in HTK, so that propagation done again replaces
 // paths.
@@ -61,29 +55,29 @@ void Decoder::merge(Tok& res, int& res_n, RelTok* res_set, const Tok& cmp, int s
   }
   const float diff = static_cast<float>(res.like - other.like);
   // aux_[word node] = 1 + the index of a token of res with that history.
-  int null_aux = 0;
-  merge_nodes_.clear();
+  int null_aux = 0, nmarked = 0;
+  int* marked = merge_nodes_.data();
   for (int i = 0; i < res_n; ++i) {
-    const int w = last_word_node(res_set[i].path);
+    const int w = res_set[i].word;
     if (w < 0) {
       null_aux = i + 1;
     } else {
       aux_[w] = i + 1;
-      merge_nodes_.push_back(w);
+      marked[nmarked++] = w;
     }
   }
   const float limit = static_cast<float>(nthresh_ - other.like);
   for (int i = 0; i < other_n; ++i) {
     const RelTok& cur = other_set[i];
     if (cur.like < limit) break;
-    const int w = last_word_node(cur.path);
+    const int w = cur.word;
     const int aux = w < 0 ? null_aux : aux_[w];
     const float like = cur.like - diff;
     RelTok* mch = nullptr;
     // The token with the same history, if it is still in the set.
     if (aux != 0)
       for (int k = aux - 1; k < res_n; ++k)
-        if (last_word_node(res_set[k].path) == w) {
+        if (res_set[k].word == w) {
           mch = res_set + k;
           break;
         }
@@ -99,10 +93,10 @@ void Decoder::merge(Tok& res, int& res_n, RelTok* res_set, const Tok& cmp, int s
       // Insertion in likelihood order; res_set[0] (relative 0) stays first.
       for (--mch; like > mch->like; --mch) mch[1] = mch[0];
       ++mch;
-      *mch = RelTok{like, cur.lm, cur.path, cur.align};
+      *mch = RelTok{like, cur.lm, cur.path, cur.align, cur.word};
     }
   }
-  for (int w : merge_nodes_) aux_[w] = 0;
+  for (int i = 0; i < nmarked; ++i) aux_[marked[i]] = 0;
 }
 
 // A new state or model alignment record for every token of a set, all
@@ -237,7 +231,7 @@ void Decoder::step_word2_n(int node) {
   ex.lm = 0.0f;
   ex.align = -1;
   sn[1] = 1;
-  ss[ntok_] = RelTok{0.0f, 0.0f, pid, -1};
+  ss[ntok_] = RelTok{0.0f, 0.0f, pid, -1, nd.pron ? node : ss[0].word};
   int last = -1;
   for (int i = 1; i < sn[0]; ++i) {
     const RelTok& cur = ss[i];
