@@ -1,7 +1,8 @@
 // HVite decoding speed (not a test): frames per second of the decoder
 // alone, data already in memory, on
 //   1. the grasp task: the golden hmm10 models (17 HMMs), the task grammar
-//      grasp.slf and the golden test files;
+//      grasp.slf and the golden test files (also with -n 4: token sets and
+//      word lattices);
 //   2. a 1000-word loop of 3-state single-Gaussian models over the same
 //      frames (models made from the data with a fixed seed).
 // for 1 and 2 threads (threads take whole utterances). It also writes the
@@ -61,12 +62,13 @@ void load_task(Task& t, const std::string& mmf, const std::string& list, const s
 // Decodes every utterance `repeats` times on `threads` threads; returns
 // frames per second and the label text of the first pass.
 double decode_all(const Task& t, const std::vector<Observations>& utts, int repeats, int threads,
-                  std::vector<std::string>* labels, double* per_cpu) {
+                  std::vector<std::string>* labels, double* per_cpu,
+                  const DecoderOptions& opt = DecoderOptions{}) {
   const int n = static_cast<int>(utts.size()) * repeats;
   std::atomic<int> next{0};
   std::vector<std::string> out(utts.size());
   auto work = [&] {
-    Decoder dec(t.net, *t.models, DecoderOptions{});
+    Decoder dec(t.net, *t.models, opt);
     for (int i; (i = next++) < n;) {
       const Observations& o = utts[i % utts.size()];
       dec.start();
@@ -180,6 +182,15 @@ int main(int argc, char** argv) {
   bool same = true;
   for (const auto& l : labels) same = same && rec.find(l) != std::string::npos;
   std::printf("  labels identical to HTK's rec.mlf: %s\n", same ? "yes" : "NO");
+  // N-best: HVite -n 4 (four tokens per state, word lattices kept).
+  DecoderOptions nbest;
+  nbest.n_toks = 4;
+  for (int th : {1, 2}) {
+    double cpu_fps = 0;
+    double fps = decode_all(grasp, utts, std::max(1, repeats / 4), th, nullptr, &cpu_fps, nbest);
+    std::printf("  -n 4, %d thread%s: %10.0f frames/s wall, %10.0f frames per CPU second\n", th,
+                th > 1 ? "s" : "", fps, cpu_fps);
+  }
 
   write_loop_task(dir, utts);
   Task loop;
