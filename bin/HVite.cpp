@@ -11,6 +11,7 @@ using namespace ghtk;
 
 int main(int argc, char** argv) {
   return run_tool(argc, argv, hvite_tool_spec(), [](Args& a, Reporter& rep) {
+    if (a.has('F')) a.config().set("HPARM", "SOURCEFORMAT", a.str('F'));  // HTK's -F
     HViteOptions opt = hvite_options_from(a);
     if (opt.n_toks > 1 && opt.lat_ext.empty() && opt.n_trans == 1)
       rep.warning(3230, "HVite: Performing nbest recognition with no nbest output");

@@ -57,6 +57,8 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
   im.dict = Dictionary::load(opt.dict_file);
   im.out_labels = label_options_from(cfg);
+  if (!opt.lab_out_format.empty())
+    im.out_labels.target_format = label_format_from_string(opt.lab_out_format);
   im.labels.set_options(label_options_from(cfg));
   for (const auto& m : opt.mlfs) im.labels.add_mlf(m);
   if (!opt.lab_in_dir.empty()) im.labels.set_label_dir(opt.lab_in_dir);

@@ -33,6 +33,7 @@ struct HViteOptions {
   std::string lab_in_dir;         // -L
   std::string lab_in_ext = "lab"; // -X
   std::string lab_in_format;      // -G
+  std::string lab_out_format;     // -P
   std::vector<std::string> mlfs;  // -I
   std::vector<std::string> mmfs;  // -H
   std::string hmm_dir, hmm_ext;   // -d, -x

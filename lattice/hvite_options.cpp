@@ -34,11 +34,13 @@ ToolSpec hvite_tool_spec() {
       {'y', "s", "s", "output label file extension", "rec"},
       {'z', "s", "s", "generate lattices with extension s", "off"},
       {'R', "s", "s", "recognise a stream, format s", "off"},
+      standard_option('F'),
       standard_option('G'),
       standard_option('H'),
       standard_option('I'),
       {'J', "s|s", "dir [ext]", "Set input transform dir (unused)", "none"},
       standard_option('L'),
+      standard_option('P'),
       standard_option('X'),
   };
   spec.usage_notes =
@@ -117,6 +119,7 @@ HViteOptions hvite_options_from(const Args& a) {
   if (a.has('L')) o.lab_in_dir = a.str('L');
   if (a.has('X')) o.lab_in_ext = a.str('X');
   if (a.has('G')) o.lab_in_format = a.str('G');
+  if (a.has('P')) o.lab_out_format = a.str('P');
   o.force_out = a.config().bool_or("HREC", "FORCEOUT", false);
   const auto& pos = a.positional();
   if (pos.size() < 1) raise(3219, "HVite: Dictionary file name expected");

@@ -232,3 +232,16 @@ TEST(HVite, InputTransformDirIsAcceptedAndUnused) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(d.out("rec.mlf"), slurp(golden("htk/rec.mlf")));
 }
+
+// -F names the data format and -P the label output format, as in HTK
+// (HTK 3.4.1 writes these ESPS label files for the golden test set).
+TEST(HVite, DataAndLabelFormatOptions) {
+  GraspDir d;
+  RunResult r = d.recognise("-F HTK -P ESPS -l .", d.tmp / "one.scp");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(d.out("u2_test_001.rec"),
+            "#\n0.650000 121 SIL\n0.970000 121 TVI\n2.200000 121 REL\n3.080000 121 SIL\n");
+  r = d.recognise("-F WAV -i w.mlf", d.tmp / "one.scp");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ERROR [+6270]"), std::string::npos) << r.err;
+}
