@@ -53,7 +53,7 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
   if (opt.n_toks > 1) {
     ntok_ = opt.n_toks;
     nrel_.assign(total, 1);
-    rel_.assign(static_cast<size_t>(total) * ntok_, rel_max());
+    rel_of_.assign(n, nullptr);
     buf_n_.assign(maxn, 1);
     buf_rel_.assign(static_cast<size_t>(maxn) * ntok_, rel_max());
     merge_tmp_.resize(ntok_);
@@ -86,6 +86,7 @@ void Decoder::attach(int node) {
 }
 
 void Decoder::detach(int node) {
+  if (ntok_) rel_pool_.give(rel_of_[node], static_cast<size_t>(nslots_[node]) * ntok_);
   next_[prev_[node]] = next_[node];
   prev_[next_[node]] = prev_[node];
   active_[node] = 0;
@@ -314,6 +315,7 @@ void Decoder::start() {
   paths_.clear();
   aligns_.clear();
   alts_.clear();
+  rel_pool_.clear();
   gc_at_ = opt_.gc_records;
   emitted_ = -1;
   frame_ = 0;

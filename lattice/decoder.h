@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "lattice/block_pool.h"
 #include "lattice/decoder_models.h"
 #include "lattice/network.h"
 #include "lattice/word_lattice.h"
@@ -147,7 +148,7 @@ class Decoder {
                       std::vector<AlignSeg>& out) const;
 
   // N-best token sets (decoder_nbest.cpp).
-  RelTok* rels(int node) { return rel_.data() + static_cast<size_t>(tok_base_[node]) * ntok_; }
+  RelTok* rels(int node) { return rel_of_[node]; }
   int* nrels(int node) { return nrel_.data() + tok_base_[node]; }
   void init_sets(int node);
   void merge(Tok& res, int& res_n, RelTok* res_set, const Tok& cmp, int src_n,
@@ -201,11 +202,13 @@ class Decoder {
   std::vector<float> qsa_;
   std::vector<int> remap_;
 
-  // N-best state: ntok_ relative tokens per slot, nrel_ of them in use.
+  // N-best state: ntok_ relative tokens per slot, nrel_ of them in use;
+  // an active node's slots' sets lie side by side at rel_of_[node].
   int ntok_ = 0;  // 0: one token per state
   float nthresh_ = -0.5e10f;
   std::vector<int> nrel_;
-  std::vector<RelTok> rel_;
+  BlockPool<RelTok> rel_pool_;
+  std::vector<RelTok*> rel_of_;
   std::vector<int> buf_n_;
   std::vector<RelTok> buf_rel_, merge_tmp_, pass_tmp_;
   std::vector<int> aux_, merge_nodes_;

@@ -16,6 +16,7 @@ constexpr float kLSmall = -0.5e10f;
 }  // namespace
 
 void Decoder::init_sets(int node) {
+  rel_of_[node] = rel_pool_.take(static_cast<size_t>(nslots_[node]) * ntok_);
   int* n = nrels(node);
   RelTok* r = rels(node);
   for (int k = 0; k < nslots_[node]; ++k) {
