@@ -64,7 +64,8 @@ const OptionSpec* find_option(const ToolSpec& spec, char letter) {
 
 // Groups the words into HTK option occurrences and positional words, in
 // the form Boost.Program_options stores ("@" holds positional words).
-std::vector<po::option> group_words(const ToolSpec& spec, const std::vector<Word>& words) {
+std::vector<po::option> group_words(const ToolSpec& spec, const std::vector<Word>& words,
+                                    size_t* first_positional) {
   std::vector<po::option> out;
   size_t i = 0;
   while (i < words.size() && kind_of(words[i]) == ArgKind::Switch) {
@@ -92,6 +93,7 @@ std::vector<po::option> group_words(const ToolSpec& spec, const std::vector<Word
     }
     out.push_back(opt);
   }
+  *first_positional = i;
   for (; i < words.size(); ++i) out.push_back(po::option("@", {words[i].text}));
   return out;
 }
@@ -242,7 +244,10 @@ Args parse_args(const ToolSpec& spec, const std::vector<std::string>& argv) {
   for (const auto& o : known)
     desc.add_options()(std::string(1, o.letter).c_str(),
                        po::value<std::vector<std::string>>()->multitoken()->zero_tokens());
-  std::vector<po::option> grouped = group_words(spec, words);
+  size_t first_positional = 0;
+  std::vector<po::option> grouped = group_words(spec, words, &first_positional);
+  for (size_t i = first_positional; i < words.size(); ++i)
+    a.positional_switch_.push_back(kind_of(words[i]) == ArgKind::Switch);
   po::parsed_options parsed(&desc);
   parsed.options = grouped;
   po::variables_map vm;

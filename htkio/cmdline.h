@@ -53,6 +53,9 @@ class Args {
   const ToolSpec& spec() const { return *spec_; }
   const std::vector<OptionValue>& options() const { return options_; }
   const std::vector<std::string>& positional() const { return positional_; }
+  // Whether positional word i looks like an option (HTK: a SWITCHARG after
+  // the options, which tools reject where they expect a file name).
+  bool positional_is_switch(size_t i) const { return positional_switch_.at(i); }
   const Config& config() const { return config_; }
   Config& config() { return config_; }
 
@@ -85,6 +88,7 @@ class Args {
   const ToolSpec* spec_ = nullptr;
   std::vector<OptionValue> options_;
   std::vector<std::string> positional_;
+  std::vector<bool> positional_switch_;
   Config config_;
   int trace_ = 0;
   bool echo_ = false, version_ = false, show_config_ = false;

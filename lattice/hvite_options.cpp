@@ -138,6 +138,11 @@ std::vector<std::string> hvite_data_files(const Args& a) {
       raise(3230, "HVite: Network must be specified for recognition from audio");
     raise(3230, "HVite: no data files (audio input is not supported)");
   }
+  const bool network = a.has('w') && !a.last('w')->values.empty() && !a.last('w')->values[0].empty();
+  for (size_t i = 2; i < pos.size(); ++i)
+    if (a.positional_is_switch(i))
+      raise(3219, network ? "DoRecognition: Data file name expected"
+                          : "DoAlignment: Data file name expected");
   return {pos.begin() + 2, pos.end()};
 }
 

@@ -197,3 +197,17 @@ TEST(HViteErrors, BadTokenAndNBestCounts) {
     EXPECT_FALSE(d.has_output()) << opts;
   }
 }
+
+// Options go before the files; HTK rejects one among the data files.
+TEST(HViteErrors, OptionAmongDataFiles) {
+  ErrDir d;
+  RunResult r = d.run_with_data("-w " + d.h + "/grasp.slf");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run(tool("HVite") + " -C " + d.h + "/config -H " + d.h + "/hmm10/hmmdefs -w " + d.h +
+              "/grasp.slf " + d.h + "/dict " + d.h + "/models.lst corpus/data/u2_test_001.usr -l .",
+          d.tmp.path());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ERROR [+3219]  DoRecognition: Data file name expected"), std::string::npos)
+      << r.err;
+  EXPECT_NE(run("test -e u2_test_001.rec", d.tmp.path()).status, 0);
+}
