@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
       2319,
       "\n -j N (not in HTK) runs the accumulation on N threads; the models written are the same\n"
       " bytes for any N, and -p N accumulator files merged with -p 0 give the same\n"
-      " models as one run over all the data.\n"};
+      " models as one run over all the data (the exact format of GraspHTK).\n"
+      " With HEREST: ACCFORMAT = HTK the -p N files are HTK's (single precision,\n"
+      " HTRAIN: BINARYACCFORMAT as HTK); -p 0 reads both kinds.\n"};
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     HERestOptions opt;
     if (a.has('F')) a.config().set("HPARM", "SOURCEFORMAT", a.str('F'));  // HTK's -F
@@ -62,6 +64,16 @@ int main(int argc, char** argv) {
     if (a.has('w')) opt.mix_weight_floor = MINMIX * a.checked_real('w', 0.0, 10000.0);
     if (a.has('m')) opt.min_examples = static_cast<int>(a.checked_int('m', 0, 1000));
     if (a.has('j')) opt.threads = static_cast<int>(a.checked_int('j', 1, 1024));
+    if (auto f = cfg.get_string("HEREST", "ACCFORMAT")) {
+      const std::string v = to_upper(*f);
+      if (v != "HTK" && v != "EXACT")
+        raise(2319, "HERest: ACCFORMAT must be HTK or EXACT, not " + *f);
+      opt.htk_acc_files = v == "HTK";
+    }
+    opt.acc_format.binary = cfg.bool_or("HTRAIN", "BINARYACCFORMAT", true);
+    opt.acc_format.totals_binary = cfg.bool_or("HEREST", "BINARYACCFORMAT", true);
+    opt.acc_format.natural_write = cfg.bool_or("HTRAIN", "NATURALWRITEORDER", false);
+    opt.acc_format.natural_read = cfg.bool_or("HTRAIN", "NATURALREADORDER", false);
     const int par_mode = a.has('p') ? static_cast<int>(a.checked_int('p', 0, 500)) : -1;
     MmfConfig mcfg = MmfConfig::from(cfg);
     const bool binary = a.has('B') || cfg.bool_or("HEREST", "SAVEBINARY", mcfg.save_binary);

@@ -103,6 +103,18 @@ void AccTotals::add(const AccTotals& o) {
   utterances_ += o.utterances_;
 }
 
+AccTotals AccTotals::from_values(const std::vector<double>& values,
+                                 const std::vector<int64_t>& examples, double log_prob,
+                                 int64_t frames) {
+  AccTotals a;
+  a.val_.reserve(values.size());
+  for (double v : values) a.val_.push_back(to_fixed(v));
+  a.examples_ = examples;
+  a.log_prob_ = to_fixed(log_prob);
+  a.frames_ = frames;
+  return a;
+}
+
 double AccTotals::value(size_t i) const { return from_fixed(val_[i]); }
 double AccTotals::log_prob() const { return from_fixed(log_prob_); }
 

@@ -77,6 +77,10 @@ class AccTotals {
   // Throws HtkError 7399 if a value is too large for the fixed point.
   void add(const UttAccum& u);
   void add(const AccTotals& other);
+  // Totals given as plain values (read from another tool's files).
+  static AccTotals from_values(const std::vector<double>& values,
+                               const std::vector<int64_t>& examples, double log_prob,
+                               int64_t frames);
   double value(size_t i) const;
   double log_prob() const;
   int64_t frames() const { return frames_; }

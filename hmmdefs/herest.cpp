@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "hmmdefs/likelihood.h"
+#include "htkio/files.h"
 #include "htkio/config.h"
 #include "htkio/error.h"
 #include "htkio/label.h"
@@ -317,10 +318,26 @@ int Trainer::accumulate(const std::vector<std::string>& files, const LabelStore&
   return skipped;
 }
 
-void Trainer::save_accs(const std::string& path) const { totals_.save(path, fingerprint_); }
+HtkAccFormat Trainer::htk_format() const {
+  HtkAccFormat f = opts_.acc_format;
+  f.means = opts_.update.means;
+  f.vars = opts_.update.vars;
+  return f;
+}
+
+void Trainer::save_accs(const std::string& path) const {
+  if (opts_.htk_acc_files)
+    write_file_atomic(path, format_htk_accs(flat_, layout_, totals_, htk_format()), 7111);
+  else
+    totals_.save(path, fingerprint_);
+}
 
 void Trainer::add_acc_file(const std::string& path) {
-  totals_.add(AccTotals::load(path, fingerprint_, layout_.size, flat_.models.size()));
+  const std::string data = read_file(path, 7110, "LoadAccs");
+  if (looks_like_htk_accs(data))
+    totals_.add(parse_htk_accs(data, path, flat_, layout_, htk_format()));
+  else
+    totals_.add(AccTotals::load(path, fingerprint_, layout_.size, flat_.models.size()));
 }
 
 std::string Trainer::format_stats() const {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "hmmdefs/accum.h"
+#include "hmmdefs/htk_accs.h"
 #include "hmmdefs/fb.h"
 #include "hmmdefs/fb_model.h"
 #include "hmmdefs/hmmset.h"
@@ -33,6 +34,10 @@ struct HERestOptions {
   double mix_weight_floor = 0;  // -w f, already multiplied by MINMIX
   int min_examples = 3;         // -m
   int threads = 1;              // -j
+  // -p N writes HTK's accumulator file format instead of our exact one
+  // (HEREST: ACCFORMAT = HTK); -p 0 reads either.
+  bool htk_acc_files = false;
+  HtkAccFormat acc_format;      // HTK's binary/text and byte-order settings
 };
 
 // Parses HERest's -u letters (t m v w; a s p are HTK's adaptation modes,
@@ -53,7 +58,8 @@ class Trainer {
   // skipped.
   int accumulate(const std::vector<std::string>& data_files, const LabelStore& labels,
                  const Config& cfg, Reporter& rep);
-  // -p N: writes the totals; -p 0: adds a file made by save_accs.
+  // -p N: writes the totals; -p 0: adds a file made by save_accs (ours
+  // or HTK's format, told apart by their first bytes).
   void save_accs(const std::string& path) const;
   void add_acc_file(const std::string& path);
 
@@ -72,6 +78,7 @@ class Trainer {
 
  private:
   struct Binding;  // flat index -> HmmSet objects
+  HtkAccFormat htk_format() const;
   HmmSet& hs_;
   HERestOptions opts_;
   fb::FlatSet flat_;
