@@ -100,6 +100,11 @@ std::vector<po::option> group_words(const ToolSpec& spec, const std::vector<Word
 
 }  // namespace
 
+int exit_status(int code) {
+  const int status = std::abs(code) % 256;
+  return status == 0 ? 1 : status;
+}
+
 OptionSpec standard_option(char letter) {
   switch (letter) {
     case 'B': return {'B', "", "", "Save HMMs/transforms as binary", "off"};
@@ -334,17 +339,17 @@ int run_tool(int argc, char** argv, const ToolSpec& spec,
   } catch (const HtkError& e) {
     std::fflush(stdout);
     std::fputs(format_fatal(e, spec.name).c_str(), stderr);
-    return 1;
+    return exit_status(e.code());
   } catch (const std::bad_alloc&) {
     std::fflush(stdout);
     std::fprintf(stderr, "  ERROR [+5000]  %s: out of memory\n FATAL ERROR - Terminating program %s\n",
                  spec.name.c_str(), spec.name.c_str());
-    return 1;
+    return exit_status(5000);
   } catch (const std::exception& e) {
     std::fflush(stdout);
     std::fprintf(stderr, "  ERROR [+5000]  %s: %s\n FATAL ERROR - Terminating program %s\n",
                  spec.name.c_str(), e.what(), spec.name.c_str());
-    return 1;
+    return exit_status(5000);
   }
 }
 

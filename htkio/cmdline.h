@@ -109,8 +109,12 @@ std::vector<std::string> read_script_file(const std::string& path);
 // exits 0 when there are no arguments, echoes the command line for -A,
 // prints the config for -D, catches HtkError and prints it as HTK does
 // ("ERROR [+code] ..." and "FATAL ERROR - Terminating program TOOL") on
-// stderr, returning 1. body returns the exit status.
+// stderr, returning exit_status of its code. body returns the exit status.
 int run_tool(int argc, char** argv, const ToolSpec& spec,
              const std::function<int(Args&, Reporter&)>& body);
+
+// The exit status of a fatal error, as HTK's: the error number modulo
+// 256 (what the shell sees of exit(code)), but 1 where that would be 0.
+int exit_status(int code);
 
 }  // namespace ghtk

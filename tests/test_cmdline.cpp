@@ -87,3 +87,13 @@ TEST(Cmdline, UsageLayout) {
   EXPECT_NE(u.find(" -A      Print command line arguments         off\n"), std::string::npos);
   EXPECT_NE(u.find(" -C cf   Set config file to cf                default\n"), std::string::npos);
 }
+
+// As HTK's exit(code): the shell sees the error number modulo 256, never 0.
+TEST(Cmdline, ExitStatusIsHtksErrorNumberModulo256) {
+  EXPECT_EQ(exit_status(5020), 5020 % 256);
+  EXPECT_EQ(exit_status(3219), 147);
+  EXPECT_EQ(exit_status(7680), 1);  // 30 * 256: HTK would report success
+  test::RunResult r = test::run(test::tool("HList") + " -C nosuch.cfg x.usr");
+  EXPECT_NE(r.err.find("ERROR [+5020]"), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 5020 % 256);
+}
