@@ -66,6 +66,8 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   if (!opt.lab_in_format.empty()) im.labels.set_format(opt.lab_in_format);
 
   if (!opt.net_file.empty()) {
+    if (!file_exists(opt.net_file))
+      raise(3210, "DoRecognition: Cannot open Word Net file " + opt.net_file);
     Lattice lat = read_slf(opt.net_file);
     if (rep.tracing(T_TOP))
       rep.printf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),

@@ -211,3 +211,13 @@ TEST(HViteErrors, OptionAmongDataFiles) {
       << r.err;
   EXPECT_NE(run("test -e u2_test_001.rec", d.tmp.path()).status, 0);
 }
+
+TEST(HViteErrors, MissingNetworkFile) {
+  ErrDir d;
+  RunResult r = d.hvite("-i out.mlf -w nosuch.slf -S one.scp");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ERROR [+3210]  DoRecognition: Cannot open Word Net file nosuch.slf"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(d.has_output());
+}
