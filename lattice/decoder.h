@@ -1,8 +1,8 @@
 // Token-passing Viterbi decoding over an expanded network, following
-// HTK 3.4.1's HRec: a list of active node instances
-// kept in propagation order, an internal pass that steps every HMM one
-// frame, then an external pass that prunes and passes exit tokens along
-// the network links (through word ends and tee models within the frame).
+// HTK 3.4.1's HRec: a list of active node instances kept in propagation
+// order, an internal pass that steps every HMM one frame, then an external
+// pass that prunes and passes exit tokens along the network links (through
+// word ends and tee models within the frame).
 //
 // Pruning as HTK: a global beam on every state (-t), a beam on word-end
 // tokens relative to the best HMM exit entering a word end (-v), and a cap
@@ -18,8 +18,11 @@
 //
 // With n_toks > 1 (HVite -n) each state holds a set of up to n_toks tokens
 // with distinct word histories (HTK's TokenSet of relative tokens, merged
-// as TokSetMerge does); word ends then record the alternatives, and the
-// result carries the word lattice they form (decoder_nbest.cpp).
+// as TokSetMerge does; decoder_nbest.cpp); word ends then record the
+// alternatives. The sets of active instances come from a block pool, so
+// memory follows the active part of the network. At the end the word-end
+// records become a word lattice (decoder_lattice.cpp), whose first path is
+// the best one.
 #pragma once
 #include <cstdint>
 #include <string>
