@@ -133,7 +133,8 @@ uint64_t set_fingerprint(const fb::FlatSet& set, const AccLayout& layout) {
   for (const auto& t : set.trans) h.bytes(t.log_a.data(), t.log_a.size() * sizeof(double));
   for (const auto& c : set.comps) h.pod(c.weight);
   h.bytes(set.mean.data(), set.mean.size() * sizeof(double));
-  h.bytes(set.block_ivar.data(), set.block_ivar.size() * sizeof(float));
+  const std::vector<float>& ivar = set.gauss_blocks.inverse_variances();
+  h.bytes(ivar.data(), ivar.size() * sizeof(float));
   return h.h;
 }
 

@@ -30,48 +30,12 @@ int min_duration(const FlatTrans& t) {
 }
 
 void FlatSet::build_blocks(const std::vector<float>& variances) {
-  const int G = n_gauss(), B = (G + kLanes - 1) / kLanes;
-  block_mean.assign(static_cast<size_t>(B) * dim * kLanes, 0.0f);
-  block_ivar.assign(static_cast<size_t>(B) * dim * kLanes, 0.0f);
-  block_gconst.assign(static_cast<size_t>(B) * kLanes, 0.0f);
-  for (int g = 0; g < G; ++g) {
-    const int b = g / kLanes, l = g % kLanes;
-    block_gconst[b * kLanes + l] = gconst[g];
-    for (int k = 0; k < dim; ++k) {
-      const size_t o = (static_cast<size_t>(b) * dim + k) * kLanes + l;
-      block_mean[o] = static_cast<float>(mean[static_cast<size_t>(g) * dim + k]);
-      // HTK inverts the variances in place (ConvDiagC), clamped to
-      // [1e-30, 1e30], in single precision.
-      float v = variances[static_cast<size_t>(g) * dim + k];
-      v = std::min(std::max(v, 1e-30f), 1e30f);
-      block_ivar[o] = 1.0f / v;
-    }
+  gauss_blocks = GaussBlocks(n_gauss(), dim, 1);
+  std::vector<float> m(dim);
+  for (int g = 0; g < n_gauss(); ++g) {
+    for (int k = 0; k < dim; ++k) m[k] = static_cast<float>(mean[static_cast<size_t>(g) * dim + k]);
+    gauss_blocks.set(g, m.data(), &variances[static_cast<size_t>(g) * dim], gconst[g]);
   }
-}
-
-// Each lane runs HTK's IDOutP sum for one Gaussian: the lanes are
-// independent, so vectorising does not reorder any float operation and
-// every instruction set gives the same bytes.
-__attribute__((target_clones("avx2", "default")))
-static void gauss_block(const float* x, const float* m, const float* iv, const float* gc, int dim,
-                        float* out) {
-  constexpr int L = FlatSet::kLanes;
-  float sum[L];
-  for (int l = 0; l < L; ++l) sum[l] = gc[l];
-  for (int k = 0; k < dim; ++k) {
-    const float xk = x[k];
-    for (int l = 0; l < L; ++l) {
-      const float d = xk - m[k * L + l];
-      sum[l] += d * d * iv[k * L + l];
-    }
-  }
-  for (int l = 0; l < L; ++l) out[l] = -0.5f * sum[l];
-}
-
-void FlatSet::log_gauss_block(int b, const float* x, float* out) const {
-  const size_t o = static_cast<size_t>(b) * dim * kLanes;
-  gauss_block(x, &block_mean[o], &block_ivar[o], &block_gconst[static_cast<size_t>(b) * kLanes],
-              dim, out);
 }
 
 void FlatTrans::index_arcs() {
@@ -106,15 +70,15 @@ ForwardBackward::ForwardBackward(const FlatSet& set, PruneSettings prune, Update
       state_stamp_(set.states.size(), 0),
       comp_cache_(set.comps.size(), 0.0),
       comp_stamp_(set.states.size(), 0),
-      gauss_cache_(static_cast<size_t>(set.n_blocks()) * FlatSet::kLanes, 0.0f),
-      block_stamp_(set.n_blocks(), 0),
+      gauss_cache_(static_cast<size_t>(set.gauss_blocks.num_groups()) * GaussBlocks::kLanes, 0.0f),
+      block_stamp_(set.gauss_blocks.num_groups(), 0),
       occt_(1, 0.0) {}
 
 float ForwardBackward::gauss_prob(int g, const float* x) {
-  const int b = g / FlatSet::kLanes;
+  const int b = g / GaussBlocks::kLanes;
   if (block_stamp_[b] != stamp_) {
     block_stamp_[b] = stamp_;
-    set_.log_gauss_block(b, x, &gauss_cache_[static_cast<size_t>(b) * FlatSet::kLanes]);
+    set_.gauss_blocks.eval(b, x, &gauss_cache_[static_cast<size_t>(b) * GaussBlocks::kLanes]);
   }
   return gauss_cache_[g];
 }

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "hmmdefs/gauss_blocks.h"
+
 namespace ghtk::fb {
 
 // HTK's log-arithmetic constants (HMath.h).
@@ -82,20 +84,11 @@ struct FlatSet {
   int n_mean_vecs = 0, n_var_vecs = 0;
   int n_gauss() const { return static_cast<int>(gconst.size()); }
 
-  // Likelihoods are computed as HTK computes them, in single precision:
-  // sum = gConst; sum += (x-m)*(x-m)*(1/v) term by term in dimension
-  // order; -0.5*sum. Doing the same arithmetic gives HTK's values to the
-  // bit, so pruning decisions and posteriors follow HTK's. Gaussians are
-  // stored in blocks of kLanes, dimension-major inside a block, so one
-  // block is evaluated with vector instructions, one Gaussian per lane.
-  static constexpr int kLanes = 8;
-  std::vector<float> block_mean, block_ivar;  // blocks x dim x kLanes
-  std::vector<float> block_gconst;            // blocks x kLanes
-  int n_blocks() const { return static_cast<int>(block_gconst.size()) / kLanes; }
-  // Fills the block arrays from mean, the variances and gconst.
+  // The Gaussians for likelihoods, evaluated as HTK does, a block of
+  // GaussBlocks::kLanes at a time (gauss_blocks.h).
+  GaussBlocks gauss_blocks;
+  // Fills gauss_blocks from mean, the variances and gconst.
   void build_blocks(const std::vector<float>& variances);
-  // Log densities of the kLanes Gaussians of block b at x.
-  void log_gauss_block(int b, const float* x, float* out) const;
 };
 
 // HTK's minimum-duration of a transition matrix (HFB SetMinDurs): the

@@ -48,8 +48,6 @@ double ladd(double x, double y) {
   return x + std::log(1.0 + std::exp(diff));
 }
 
-typedef float Lanes __attribute__((vector_size(DecoderModels::kLanes * sizeof(float))));
-
 }  // namespace
 
 DecoderModels::DecoderModels(const HmmSet& hs) : compiled_(hs) {
@@ -106,26 +104,14 @@ bool DecoderModels::build_exact(const HmmSet& hs) {
         gauss[mp->index] = mp;
       }
     }
-  dim_ = compiled_.vec_size();
-  ngauss_ = static_cast<int>(gauss.size()) - 1;
-  const int ngroups = num_blocks() * kBlock;
-  mean_.assign(static_cast<size_t>(ngroups) * dim_ * kLanes, 0.0f);
-  ivar_.assign(mean_.size(), 0.0f);
-  gconst_.assign(static_cast<size_t>(ngroups) * kLanes, 0.0f);
-  for (int m = 1; m <= ngauss_; ++m) {
+  const int dim = compiled_.vec_size();
+  const int ngauss = static_cast<int>(gauss.size()) - 1;
+  gauss_ = GaussBlocks(ngauss, dim, kBlock);
+  for (int m = 1; m <= ngauss; ++m) {
     const MixPdf* mp = gauss[m];
     if (!mp) continue;
-    if (mp->size() != dim_) return false;
-    const int g = (m - 1) / kLanes, lane = (m - 1) % kLanes;
-    for (int d = 0; d < dim_; ++d) {
-      float v = mp->var->v[d];
-      // HTK's ConvDiagC: clamp, then store the reciprocal in float.
-      if (v > 1e30f) v = 1e30f;
-      if (v < 1e-30f) v = 1e-30f;
-      mean_[(static_cast<size_t>(g) * dim_ + d) * kLanes + lane] = mp->mean->v[d];
-      ivar_[(static_cast<size_t>(g) * dim_ + d) * kLanes + lane] = 1 / v;
-    }
-    gconst_[static_cast<size_t>(g) * kLanes + lane] = mp->gconst;
+    if (mp->size() != dim) return false;
+    gauss_.set(m - 1, mp->mean->v.data(), mp->var->v.data(), mp->gconst);
   }
   first_comp_.assign(S + 2, 0);
   for (int j = 1; j <= S; ++j) {
@@ -147,45 +133,16 @@ LikelihoodCache DecoderModels::make_cache() const {
   LikelihoodCache c;
   c.state.assign(num_states() + 1, 0.0f);
   c.state_stamp.assign(num_states() + 1, -1);
-  c.group.assign(static_cast<size_t>(num_blocks()) * kBlock * kLanes, 0.0f);
-  c.group_stamp.assign(num_blocks(), -1);
+  c.group.assign(static_cast<size_t>(gauss_.num_groups()) * gauss_.group_size(), 0.0f);
+  c.group_stamp.assign(gauss_.num_groups(), -1);
   return c;
-}
-
-// kBlock groups of kLanes Gaussians at once: every lane sums its
-// dimensions in order, in single precision, exactly as HTK's IDOutP does
-// for one Gaussian; the groups are independent chains, so the CPU overlaps
-// them. Compiled for AVX2 too, picked at run time (no FMA: the products
-// are rounded as HTK rounds them).
-__attribute__((target_clones("avx2", "default")))
-void DecoderModels::eval_block(int b, const float* x, float* out) const {
-  const size_t stride = static_cast<size_t>(dim_) * kLanes;
-  const float* mu = mean_.data() + static_cast<size_t>(b) * kBlock * stride;
-  const float* iv = ivar_.data() + static_cast<size_t>(b) * kBlock * stride;
-  Lanes sum[kBlock];
-  for (int k = 0; k < kBlock; ++k)
-    __builtin_memcpy(&sum[k], gconst_.data() + (static_cast<size_t>(b) * kBlock + k) * kLanes,
-                     sizeof(Lanes));
-  for (int d = 0; d < dim_; ++d) {
-    Lanes xd;
-    for (int l = 0; l < kLanes; ++l) xd[l] = x[d];
-    for (int k = 0; k < kBlock; ++k) {
-      Lanes m, v;
-      __builtin_memcpy(&m, mu + k * stride + d * kLanes, sizeof(Lanes));
-      __builtin_memcpy(&v, iv + k * stride + d * kLanes, sizeof(Lanes));
-      Lanes xmm = xd - m;
-      sum[k] += xmm * xmm * v;
-    }
-  }
-  for (int k = 0; k < kBlock; ++k)
-    for (int l = 0; l < kLanes; ++l) out[k * kLanes + l] = -0.5f * sum[k][l];
 }
 
 float DecoderModels::exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const {
   auto gauss = [&](int m) {
-    const int b = (m - 1) / (kLanes * kBlock);
+    const int b = (m - 1) / gauss_.group_size();
     if (c.group_stamp[b] != stamp) {
-      eval_block(b, x, c.group.data() + static_cast<size_t>(b) * kLanes * kBlock);
+      gauss_.eval(b, x, c.group.data() + static_cast<size_t>(b) * gauss_.group_size());
       c.group_stamp[b] = stamp;
     }
     return c.group[m - 1];

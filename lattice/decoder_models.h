@@ -4,11 +4,10 @@
 // state's log-likelihood.
 //
 // For single-stream diagonal-covariance sets the Gaussians are evaluated
-// exactly as HTK 3.4.1 does (single precision, inverse variances, the
-// dimensions summed in order), so scores and pruning decisions agree with
-// HTK bit for bit. Speed comes from evaluating kLanes Gaussians at once,
-// one per SIMD lane, each lane still summing its dimensions in HTK's
-// order. Other sets fall back to hmmdefs' CompiledHmmSet.
+// exactly as HTK 3.4.1 does (GaussBlocks: single precision, inverse
+// variances, the dimensions summed in order, many Gaussians per vector
+// instruction), so scores and pruning decisions agree with HTK bit for
+// bit. Other sets fall back to hmmdefs' CompiledHmmSet.
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -17,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hmmdefs/gauss_blocks.h"
 #include "hmmdefs/hmmset.h"
 #include "hmmdefs/likelihood.h"
 
@@ -48,8 +48,7 @@ struct LikelihoodCache {
 
 class DecoderModels {
  public:
-  static constexpr int kLanes = 8;   // Gaussians per SIMD vector
-  static constexpr int kBlock = 4;   // vectors evaluated together
+  static constexpr int kBlock = 4;   // Gaussian blocks evaluated together
 
   // hs must be loaded (indexes set).
   explicit DecoderModels(const HmmSet& hs);
@@ -81,8 +80,6 @@ class DecoderModels {
     float log_weight;
   };
   float exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const;
-  void eval_block(int b, const float* x, float* out) const;
-  int num_blocks() const { return (ngauss_ + kLanes * kBlock - 1) / (kLanes * kBlock); }
   bool build_exact(const HmmSet& hs);
 
   CompiledHmmSet compiled_;
@@ -92,9 +89,7 @@ class DecoderModels {
   ParmKind parm_kind_ = 0;
 
   bool exact_ = false;
-  int dim_ = 0;
-  int ngauss_ = 0;
-  std::vector<float> mean_, ivar_, gconst_;  // [group][dim][lane], [group][lane]
+  GaussBlocks gauss_;               // Gaussian m (1-based) is number m-1
   std::vector<int> first_comp_;             // per state (size num_states+2)
   std::vector<Comp> comps_;
 };
