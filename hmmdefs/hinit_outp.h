@@ -2,8 +2,9 @@
 // single-model trainers (HInit, HRest). HTK sums a Gaussian's exponent in
 // single precision, frame by frame in dimension order; the trainers'
 // segmentations and convergence tests see those rounded values, so
-// reproducing HTK's numbers digit for digit needs the same order. (The
-// decoders use the vectorised evaluation of likelihood.h.)
+// reproducing HTK's numbers digit for digit needs the same order. (HTK's
+// HInit and HRest divide by the variances, DOutP; HERest and HVite use the
+// inverted ones, IDOutP, which gauss_blocks.h evaluates vectorised.)
 #pragma once
 #include <vector>
 
