@@ -39,6 +39,7 @@ struct NBestDir {
     spit(tmp / "models_sp.lst", slurp(h + "/models.lst") + "sp\n");
     spit(tmp / "dict_sp", slurp(source("tests/data/nbest/input/dict_sp")));
     spit(tmp / "grasp_lm.slf", slurp(source("tests/data/nbest/input/grasp_lm.slf")));
+    spit(tmp / "loops.slf", slurp(source("tests/data/nbest/input/loops.slf")));
     run("mkdir -p out/lat out/fa out/al out/sp", tmp.path());
   }
   // Line n (from 1) of commands.txt with our HVite, plus extra options.
@@ -99,6 +100,16 @@ TEST(HViteNBest, TeeModelsVariantsTagsAndLmScoresAsHtk) {
   r = d.command(6);
   ASSERT_EQ(r.status, 0) << r.err;
   d.expect_as_htk({"sp_lat.mlf", "sp/u2_test_001.lat"});
+}
+
+// Many equally worded paths: HTK's list-based A* search is slow here;
+// ours gives the same lists at once.
+TEST(HViteNBest, ListsWithManyDuplicatePathsAsHtk) {
+  NBestDir d;
+  RunResult r = d.command(7);
+  ASSERT_EQ(r.status, 0) << r.err;
+  d.expect_as_htk({"loops.mlf"});
+  EXPECT_EQ(r.out, expected("cmd7.log"));
 }
 
 TEST(HViteNBest, ThreadsGiveIdenticalListsAndLattices) {
