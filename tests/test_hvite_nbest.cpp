@@ -53,30 +53,32 @@ struct NBestDir {
   void expect_as_htk(std::initializer_list<const char*> files) const {
     for (const char* f : files) EXPECT_EQ(out(f), expected(f)) << f;
   }
+  // Line n of commands.txt writes HTK's files (and prints HTK's -T 1 log).
+  RunResult expect_command_as_htk(size_t n, std::initializer_list<const char*> files,
+                                  const std::string& log = "") const {
+    RunResult r = command(n);
+    EXPECT_EQ(r.status, 0) << r.err;
+    expect_as_htk(files);
+    if (!log.empty()) EXPECT_EQ(r.out, expected(log));
+    return r;
+  }
 };
 
 }  // namespace
 
 TEST(HViteNBest, ListsAndLogAsHtk) {
   NBestDir d;
-  RunResult r = d.command(1);
-  ASSERT_EQ(r.status, 0) << r.err;
-  d.expect_as_htk({"nbest.mlf"});
-  EXPECT_EQ(r.out, expected("cmd1.log"));
+  d.expect_command_as_htk(1, {"nbest.mlf"}, "cmd1.log");
 }
 
 TEST(HViteNBest, LatticesAndTheirBestPathAsHtk) {
   NBestDir d;
-  RunResult r = d.command(2);
-  ASSERT_EQ(r.status, 0) << r.err;
-  d.expect_as_htk({"lat.mlf", "lat/u2_test_001.lat", "lat/u1_test_003.lat"});
+  d.expect_command_as_htk(2, {"lat.mlf", "lat/u2_test_001.lat", "lat/u1_test_003.lat"});
 }
 
 TEST(HViteNBest, AlignedLatticeWithChosenFieldsAsHtk) {
   NBestDir d;
-  RunResult r = d.command(3);
-  ASSERT_EQ(r.status, 0) << r.err;
-  d.expect_as_htk({"fa.mlf", "fa/u2_test_001.lat"});
+  RunResult r = d.expect_command_as_htk(3, {"fa.mlf", "fa/u2_test_001.lat"});
   // Lattices and N > 1: only the best transcription is written, as HTK warns.
   EXPECT_NE(r.out.find("WARNING [-3230]  HVite: Performing nbest recognition with 1-best and "
                        "lattices output"),
@@ -86,30 +88,20 @@ TEST(HViteNBest, AlignedLatticeWithChosenFieldsAsHtk) {
 
 TEST(HViteNBest, ForcedAlignmentLatticeAsHtk) {
   NBestDir d;
-  RunResult r = d.command(4);
-  ASSERT_EQ(r.status, 0) << r.err;
-  d.expect_as_htk({"al.mlf", "al/u2_test_001.lat"});
+  d.expect_command_as_htk(4, {"al.mlf", "al/u2_test_001.lat"});
 }
 
 TEST(HViteNBest, TeeModelsVariantsTagsAndLmScoresAsHtk) {
   NBestDir d;
-  RunResult r = d.command(5);
-  ASSERT_EQ(r.status, 0) << r.err;
-  d.expect_as_htk({"sp.mlf"});
-  EXPECT_EQ(r.out, expected("cmd5.log"));
-  r = d.command(6);
-  ASSERT_EQ(r.status, 0) << r.err;
-  d.expect_as_htk({"sp_lat.mlf", "sp/u2_test_001.lat"});
+  d.expect_command_as_htk(5, {"sp.mlf"}, "cmd5.log");
+  d.expect_command_as_htk(6, {"sp_lat.mlf", "sp/u2_test_001.lat"});
 }
 
 // Many equally worded paths: HTK's list-based A* search is slow here;
 // ours gives the same lists at once.
 TEST(HViteNBest, ListsWithManyDuplicatePathsAsHtk) {
   NBestDir d;
-  RunResult r = d.command(7);
-  ASSERT_EQ(r.status, 0) << r.err;
-  d.expect_as_htk({"loops.mlf"});
-  EXPECT_EQ(r.out, expected("cmd7.log"));
+  d.expect_command_as_htk(7, {"loops.mlf"}, "cmd7.log");
 }
 
 TEST(HViteNBest, ThreadsGiveIdenticalListsAndLattices) {
@@ -121,7 +113,8 @@ TEST(HViteNBest, ThreadsGiveIdenticalListsAndLattices) {
   EXPECT_EQ(d.out("lat.mlf"), slurp(d.tmp / "one.mlf"));
   for (const char* f : {"u1_test_001", "u1_test_002", "u1_test_003", "u2_test_001", "u2_test_002",
                         "u2_test_003"})
-    EXPECT_EQ(d.out(std::string("lat/") + f + ".lat"), slurp(d.tmp / (std::string("one/") + f + ".lat")))
+    EXPECT_EQ(d.out(std::string("lat/") + f + ".lat"),
+              slurp(d.tmp / (std::string("one/") + f + ".lat")))
         << f;
 }
 
