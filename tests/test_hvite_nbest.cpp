@@ -59,7 +59,9 @@ struct NBestDir {
     RunResult r = command(n);
     EXPECT_EQ(r.status, 0) << r.err;
     expect_as_htk(files);
-    if (!log.empty()) EXPECT_EQ(r.out, expected(log));
+    if (!log.empty()) {
+      EXPECT_EQ(r.out, expected(log));
+    }
     return r;
   }
 };
