@@ -34,6 +34,12 @@ TEST(Recipe, QuickRunReachesStatedAccuracy) {
     EXPECT_GE(word_accuracy(dir / ("run/single_" + std::string(u) + "/results.txt")), 30.0) << u;
   for (const char* f : {"run/report/report.html", "run/report/confusion.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // The best of five transcriptions is at least as good as the best one;
+  // every test demonstration has its lattice.
+  EXPECT_NE(r.out.find("(best of 5, HResults -d 5)"), std::string::npos) << r.out;
+  EXPECT_GE(word_accuracy(dir / "run/logs/multi33.hresults_nbest.log"),
+            word_accuracy(dir / "run/multi33/results.txt"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "run/multi33/lattices/u1_test_001.lat"));
 }
 
 TEST(Recipe, FailingStepStopsWithItsName) {

@@ -194,6 +194,18 @@ for s in 33 32 16; do
   test_system "multi$s" "$s"
 done
 
+# N-best lists and word lattices of the multi-user 33-dim system: how much
+# a second pass over the 5 best transcriptions could gain (HResults -d 5
+# scores the best of them), and lattices for rescoring.
+progress "multi33: 5-best lists and word lattices (HVite -n 4 5, -n 4 -z)"
+step multi33.nbest HVite -A -T 1 -C "$here/config" -H multi33/final/macros -H multi33/final/hmmdefs \
+  -S feat33/test.scp -i multi33/nbest.mlf -n 4 5 -w grasp.slf "$grammar/grasp.dict" "$grammar/grasp.hmmlist"
+step multi33.hresults_nbest HResults -A -d 5 -I "$ref" "$grammar/grasp.hmmlist" multi33/nbest.mlf
+rm -rf multi33/lattices; mkdir -p multi33/lattices
+step multi33.lattices HVite -A -C "$here/config" -H multi33/final/macros -H multi33/final/hmmdefs \
+  -S feat33/test.scp -i multi33/lattices/rec.mlf -l multi33/lattices -z lat -n 4 -w grasp.slf \
+  "$grammar/grasp.dict" "$grammar/grasp.hmmlist"
+
 # --- 5. Single-user systems (33 dims): trained and tested on one user -----------
 for u in $users; do
   train_system "single_$u" 33 "feat33/train_$u.scp"
@@ -221,5 +233,10 @@ cat logs/greport.log
 echo
 echo "Confusion matrix (multi-user system, 33 dims; rows: reference, columns: recognised):"
 sed -n '/Confusion Matrix/,/^=====/p' multi33/results_conf.txt
+echo
+acc_of() { sed -n 's/^WORD:.*Acc=\([0-9.]*\).*/\1/p' "$1"; }
+echo "N-best (multi-user, 33 dims): word accuracy $(acc_of multi33/results.txt) % (1-best)," \
+  "$(acc_of logs/multi33.hresults_nbest.log) % (best of 5, HResults -d 5);" \
+  "word lattices in $out/multi33/lattices"
 echo
 progress "done. Report: $out/report/report.html"
