@@ -149,6 +149,88 @@ void HVite::process_into(const std::string& file, FileOutcome& out) const {
   if (!done) decode(file, net, out, beam, false);
 }
 
+// A thread keeps its decoder while the network stays the same, so its token
+// slots and record pools are made once, not once per file. (Only the
+// recognition network lives long enough; the HVite object's serial number
+// tells a new object's network from an old one.) Other networks get a
+// decoder in local.
+Decoder& HVite::decoder_for(const Network& net, double beam,
+                            std::unique_ptr<Decoder>& local) const {
+  DecoderOptions dopt = opt_.dec;
+  dopt.gen_beam = beam;
+  thread_local struct {
+    uint64_t serial = 0;
+    double beam = 0;
+    std::unique_ptr<Decoder> dec;
+  } cached;
+  if (&net != impl_->net.get()) {
+    local = std::make_unique<Decoder>(net, *impl_->models, dopt);
+    return *local;
+  }
+  if (!cached.dec || cached.serial != impl_->serial || cached.beam != beam) {
+    cached.dec = std::make_unique<Decoder>(net, *impl_->models, dopt);
+    cached.serial = impl_->serial;
+    cached.beam = beam;
+  }
+  return *cached.dec;
+}
+
+// HTK's -T 1 line for a file: the best path's words and its scores.
+std::string HVite::summary(const DecodeResult& res) const {
+  std::string line;
+  float aclk = 0.0f, lmlk = 0.0f;
+  const DecoderOptions& d = opt_.dec;
+  for (const WordArc& a : res.arcs) {
+    if (!a.is_final) line += (a.pron ? a.pron->word : std::string("!NULL")) + " ";
+    aclk += static_cast<float>(static_cast<float>(a.aclike) +
+                               static_cast<float>(a.prlike) * d.pr_scale);
+    lmlk += static_cast<float>(static_cast<float>(a.lmlike) * d.lm_scale + d.word_pen);
+  }
+  return line + strf(" ==  [%d frames] %.4f [Ac=%.1f LM=%.1f] (Act=%.1f)\n", res.frames,
+                     (aclk + lmlk) / res.frames, aclk, lmlk,
+                     static_cast<float>(res.total_active) / res.frames);
+}
+
+// The labels (1-best, or N-best from the lattice) and the lattice file.
+void HVite::set_outputs(const std::string& file, const DecodeResult& res, int64_t period,
+                        FileOutcome& out) const {
+  const DecoderModels& m = *impl_->models;
+  LabelScoring sc;
+  sc.lm_scale = opt_.dec.lm_scale;
+  sc.word_pen = opt_.dec.word_pen;
+  sc.pr_scale = opt_.dec.pr_scale;
+  sc.states = opt_.dec.states;
+  sc.models = opt_.dec.models;
+  sc.period = period;
+  if (opt_.dec.n_toks > 1) {
+    if (!opt_.lat_ext.empty()) {
+      LatticeHeader head;
+      head.utterance = file;
+      head.lmname = opt_.net_file;
+      head.vocab = opt_.dict_file;
+      head.period = period;
+      head.model_level = opt_.dec.models;
+      out.lattice_text = format_hvite_lattice(res.lattice, m, opt_.lat_fields, head);
+      out.lattice_name = make_output_name(file, opt_.lab_dir, opt_.lat_ext);
+      out.has_lattice = true;
+    }
+    // With lattices written, HTK writes the best transcription only.
+    const int n = opt_.lat_ext.empty() ? opt_.n_trans : 1;
+    out.labels = Transcription();
+    for (const auto& path : best_paths(res.lattice, n)) {
+      DecodeResult one;
+      one.arcs = path_arcs(res.lattice, path);
+      Transcription t = transcription_from_result(one, m, sc);
+      out.labels.alternatives.push_back(std::move(t.alternatives.front()));
+    }
+  } else {
+    out.labels = transcription_from_result(res, m, sc);
+  }
+  if (opt_.has_lab_form) format_transcription(out.labels, opt_.lab_form, sc);
+  out.has_labels = true;
+  out.label_name = make_label_name(file);
+}
+
 bool HVite::decode(const std::string& file, const Network& net, FileOutcome& out, double beam,
                    bool restartable) const {
   const DecoderModels& m = *impl_->models;
@@ -162,31 +244,8 @@ bool HVite::decode(const std::string& file, const Network& net, FileOutcome& out
     raise(8571, strf("ProcessFile: data in %s has %d values per frame but the models expect %d",
                      file.c_str(), obs.dim(), m.vec_size()));
 
-  DecoderOptions dopt = opt_.dec;
-  dopt.gen_beam = beam;
-  // A thread keeps its decoder while the network stays the same, so its
-  // token slots and record pools are made once, not once per file.
-  // (Only the recognition network lives long enough; the HVite object's
-  // serial number tells a new object's network from an old one.)
-  thread_local struct {
-    uint64_t serial = 0;
-    double beam = 0;
-    std::unique_ptr<Decoder> dec;
-  } cached;
   std::unique_ptr<Decoder> local;
-  Decoder* decp;
-  if (&net == impl_->net.get()) {
-    if (!cached.dec || cached.serial != impl_->serial || cached.beam != beam) {
-      cached.dec = std::make_unique<Decoder>(net, m, dopt);
-      cached.serial = impl_->serial;
-      cached.beam = beam;
-    }
-    decp = cached.dec.get();
-  } else {
-    local = std::make_unique<Decoder>(net, m, dopt);
-    decp = local.get();
-  }
-  Decoder& dec = *decp;
+  Decoder& dec = decoder_for(net, beam, local);
   dec.start();
   for (int t = 0; t < obs.frames(); ++t) dec.process(obs.data.row(t).data());
   DecodeResult res = dec.finish(opt_.force_out);
@@ -208,53 +267,8 @@ bool HVite::decode(const std::string& file, const Network& net, FileOutcome& out
     out.log +=
         "No tokens survived to final node of network\n"
         "  Output most likely partial hypothesis within network\n";
-  if (top) {
-    float aclk = 0.0f, lmlk = 0.0f;
-    const DecoderOptions& d = opt_.dec;
-    for (const WordArc& a : res.arcs) {
-      if (!a.is_final) out.log += (a.pron ? a.pron->word : std::string("!NULL")) + " ";
-      aclk += static_cast<float>(static_cast<float>(a.aclike) +
-                                 static_cast<float>(a.prlike) * d.pr_scale);
-      lmlk += static_cast<float>(static_cast<float>(a.lmlike) * d.lm_scale + d.word_pen);
-    }
-    out.log += strf(" ==  [%d frames] %.4f [Ac=%.1f LM=%.1f] (Act=%.1f)\n", res.frames,
-                    (aclk + lmlk) / res.frames, aclk, lmlk,
-                    static_cast<float>(res.total_active) / res.frames);
-  }
-  LabelScoring sc;
-  sc.lm_scale = opt_.dec.lm_scale;
-  sc.word_pen = opt_.dec.word_pen;
-  sc.pr_scale = opt_.dec.pr_scale;
-  sc.states = opt_.dec.states;
-  sc.models = opt_.dec.models;
-  sc.period = obs.sample_period;
-  if (opt_.dec.n_toks > 1) {
-    if (!opt_.lat_ext.empty()) {
-      LatticeHeader head;
-      head.utterance = file;
-      head.lmname = opt_.net_file;
-      head.vocab = opt_.dict_file;
-      head.period = obs.sample_period;
-      head.model_level = opt_.dec.models;
-      out.lattice_text = format_hvite_lattice(res.lattice, m, opt_.lat_fields, head);
-      out.lattice_name = make_output_name(file, opt_.lab_dir, opt_.lat_ext);
-      out.has_lattice = true;
-    }
-    // With lattices written, HTK writes the best transcription only.
-    const int n = opt_.lat_ext.empty() ? opt_.n_trans : 1;
-    out.labels = Transcription();
-    for (const auto& path : best_paths(res.lattice, n)) {
-      DecodeResult one;
-      one.arcs = path_arcs(res.lattice, path);
-      Transcription t = transcription_from_result(one, m, sc);
-      out.labels.alternatives.push_back(std::move(t.alternatives.front()));
-    }
-  } else {
-    out.labels = transcription_from_result(res, m, sc);
-  }
-  if (opt_.has_lab_form) format_transcription(out.labels, opt_.lab_form, sc);
-  out.has_labels = true;
-  out.label_name = make_label_name(file);
+  if (top) out.log += summary(res);
+  set_outputs(file, res, obs.sample_period, out);
   return res.survived;
 }
 

@@ -81,6 +81,10 @@ class HVite {
   // One decoding pass at global beam `beam`; false when no token survived.
   bool decode(const std::string& file, const Network& net, FileOutcome& out, double beam,
               bool restartable) const;
+  Decoder& decoder_for(const Network& net, double beam, std::unique_ptr<Decoder>& local) const;
+  std::string summary(const DecodeResult& res) const;
+  void set_outputs(const std::string& file, const DecodeResult& res, int64_t period,
+                   FileOutcome& out) const;
   std::string make_label_name(const std::string& file) const;
   ModelLookup model_lookup() const;
 
