@@ -171,3 +171,18 @@ TEST(Slf, MissingFile) {
 }
 
 }  // namespace
+
+// HVite's lattices (written by HTK 3.4.1, tests/data/nbest) read and written
+// again with the same fields are the same bytes.
+TEST(Slf, HtkDecoderLatticesRoundTrip) {
+  SlfWriteOptions def;  // HVite's default fields: t v a l d (with durations and scores)
+  def.times = def.variants = def.acoustic = def.lm = def.align = true;
+  SlfWriteOptions with_pron = def;
+  with_pron.pron = true;
+  const std::pair<const char*, SlfWriteOptions> files[] = {
+      {"lat/u2_test_001.lat", def}, {"lat/u1_test_003.lat", def}, {"fa/u2_test_001.lat", with_pron}};
+  for (const auto& [name, opt] : files) {
+    const std::string path = test::source(std::string("tests/data/nbest/htk/") + name);
+    EXPECT_EQ(format_slf(read_slf(path), opt), test::slurp(path)) << name;
+  }
+}
