@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "htkio/parm.h"
 #include "support/testing.h"
 
 using namespace ghtk::test;
@@ -39,24 +40,13 @@ struct ErrDir {
   bool has_output() const { return run("test -e out.mlf", tmp.path()).status == 0; }
 };
 
-// An HTK parameter file: big-endian header and float frames, all = v.
+// An HTK parameter file of frames x dim values, all = v.
 std::string parm_file(int frames, int dim, int16_t kind, float v) {
-  std::string s;
-  auto put32 = [&](uint32_t x) {
-    for (int i = 3; i >= 0; --i) s.push_back(static_cast<char>((x >> (8 * i)) & 0xff));
-  };
-  auto put16 = [&](uint16_t x) {
-    s.push_back(static_cast<char>(x >> 8));
-    s.push_back(static_cast<char>(x & 0xff));
-  };
-  put32(frames);
-  put32(100000);
-  put16(static_cast<uint16_t>(dim * 4));
-  put16(static_cast<uint16_t>(kind));
-  uint32_t bits;
-  __builtin_memcpy(&bits, &v, 4);
-  for (int i = 0; i < frames * dim; ++i) put32(bits);
-  return s;
+  ghtk::Observations obs;
+  obs.kind = kind;
+  obs.sample_period = 100000;
+  obs.data = ghtk::FrameMatrix::Constant(frames, dim, v);
+  return ghtk::encode_parm_file(obs, false, false, false);
 }
 
 }  // namespace
