@@ -120,15 +120,7 @@ TEST(HCopy, CsvImport) {
 
 TEST(HCopy, ErrorsExitNonzeroAndLeaveNoOutput) {
   TempDir d;
-  std::string src = slurp(corpus("u1_train_005"));
-  spit(d / "trunc.usr", src.substr(0, 11));
-  spit(d / "short.usr", src.substr(0, 777));
-  std::string crc = slurp(golden("formats/hcopy/u1_train_005.crc.usr"));
-  crc[13] ^= 1;
-  spit(d / "crc.usr", crc);
-  std::string kind = src;
-  kind[11] = 15;
-  spit(d / "kind.usr", kind);
+  write_damaged_parm_files(d);
   spit(d / "n.cfg", "TARGETKIND = USER_D_N\n");
   spit(d / "bad.cfg", "TARGETKIND = USER_X\n");
   const std::string ok = corpus("u1_train_005");

@@ -81,15 +81,7 @@ TEST(HList, StreamsStructureRawAndItems) {
 
 TEST(HList, ErrorsExitNonzeroWithMessage) {
   TempDir d;
-  std::string src = slurp(golden("corpus/data/u1_train_005.usr"));
-  spit(d / "trunc.usr", src.substr(0, 10));
-  spit(d / "short.usr", src.substr(0, 500));
-  std::string crc = slurp(golden("formats/hcopy/u1_train_005.crc.usr"));
-  crc[40] ^= 2;
-  spit(d / "crc.usr", crc);
-  std::string kind = src;
-  kind[11] = 20;
-  spit(d / "kind.usr", kind);
+  write_damaged_parm_files(d);
   struct Case {
     std::string args, code, text;
   } cases[] = {

@@ -64,4 +64,16 @@ std::string golden_models_with_sp() {
          "<TRANSP> 3\n 0 0.7 0.3\n 0 0.6 0.4\n 0 0 0\n<ENDHMM>\n";
 }
 
+void write_damaged_parm_files(const TempDir& d) {
+  const std::string src = slurp(golden("corpus/data/u1_train_005.usr"));
+  spit(d / "trunc.usr", src.substr(0, 10));
+  spit(d / "short.usr", src.substr(0, 500));
+  std::string crc = slurp(golden("formats/hcopy/u1_train_005.crc.usr"));
+  crc[40] ^= 2;
+  spit(d / "crc.usr", crc);
+  std::string kind = src;
+  kind[11] = 20;
+  spit(d / "kind.usr", kind);
+}
+
 }  // namespace ghtk::test

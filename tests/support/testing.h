@@ -58,4 +58,9 @@ class TempDir {
   std::string path_;
 };
 
+// Damaged copies of golden parameter files, written into d: trunc.usr (10
+// bytes, no whole header), short.usr (500 bytes of a longer file), crc.usr
+// (a data bit flipped under its CRC) and kind.usr (unknown base kind 20).
+void write_damaged_parm_files(const TempDir& d);
+
 }  // namespace ghtk::test
