@@ -5,10 +5,14 @@
 
 namespace ghtk {
 
+std::string Reporter::warning_line(int code, const std::string& text) const {
+  return " WARNING [" + std::to_string(-std::abs(code)) + "]  " + text + " in " + tool_ + "\n";
+}
+
 void Reporter::warning(int code, const std::string& text) {
   ++warnings_;
   if (!out_) return;
-  std::fprintf(out_, " WARNING [%+d]  %s in %s\n", -std::abs(code), text.c_str(), tool_.c_str());
+  std::fputs(warning_line(code, text).c_str(), out_);
   std::fflush(out_);
 }
 

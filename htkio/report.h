@@ -18,6 +18,8 @@ class Reporter {
 
   // " WARNING [-code]  text in TOOL" on the output stream, as HTK prints.
   void warning(int code, const std::string& text);
+  // That line, for output collected before it is printed.
+  std::string warning_line(int code, const std::string& text) const;
   // Plain text to the output stream (trace lines, summaries).
   void print(const std::string& text);
   void printf(const char* fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -21,6 +21,10 @@ constexpr int T_TOP = 1;
 
 ParmKind plain_kind(ParmKind k) { return k & ~(HASCRCC | HASCOMPX); }
 
+std::string duplicates_text(int n) {
+  return strf("InitPronHolders: Total of %d duplicate pronunciations removed", n);
+}
+
 uint64_t next_serial() {
   static std::atomic<uint64_t> n{0};
   return ++n;
@@ -40,6 +44,7 @@ struct HVite::Impl {
   std::unique_ptr<DecoderModels> models;
   Dictionary dict;
   std::unique_ptr<Network> net;
+  NetworkOptions net_opts;
   LabelStore labels;
   LabelOptions out_labels;
 };
@@ -56,6 +61,7 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   if (rep.tracing(T_TOP))
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
   im.dict = Dictionary::load(opt.dict_file);
+  im.net_opts = network_options_from(cfg);
   im.out_labels = label_options_from(cfg);
   if (!opt.lab_out_format.empty())
     im.out_labels.target_format = label_format_from_string(opt.lab_out_format);
@@ -72,7 +78,8 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
     if (rep.tracing(T_TOP))
       rep.printf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
                  static_cast<int>(lat.links.size()));
-    im.net = std::make_unique<Network>(expand_network(lat, im.dict, model_lookup()));
+    im.net = std::make_unique<Network>(expand_network(lat, im.dict, model_lookup(), im.net_opts));
+    if (im.net->duplicate_prons > 0) rep.warning(8221, duplicates_text(im.net->duplicate_prons));
     if (rep.tracing(T_TOP))
       rep.printf("Created network with %d nodes / %d links\n", im.net->num_nodes(),
                  im.net->num_links());
@@ -133,7 +140,8 @@ void HVite::process_into(const std::string& file, FileOutcome& out) const {
       out.log += strf("Created lattice with %d nodes / %d arcs from label file\n",
                       static_cast<int>(lat.nodes.size()), static_cast<int>(lat.links.size()));
   }
-  Network net = expand_network(lat, impl_->dict, model_lookup());
+  Network net = expand_network(lat, impl_->dict, model_lookup(), impl_->net_opts);
+  if (net.duplicate_prons > 0) out.log += rep_.warning_line(8221, duplicates_text(net.duplicate_prons));
   if (opt_.beam_inc <= 0.0) {
     decode(file, net, out, opt_.dec.gen_beam, false);
     return;

@@ -18,8 +18,9 @@ struct PronInst {
 
 class Builder {
  public:
-  Builder(const Lattice& lat, const Dictionary& dict, const ModelLookup& models)
-      : lat_(lat), dict_(dict), models_(models) {}
+  Builder(const Lattice& lat, const Dictionary& dict, const ModelLookup& models,
+          const NetworkOptions& opt)
+      : lat_(lat), dict_(dict), models_(models), opt_(opt) {}
 
   Network build() {
     check_words();
@@ -50,15 +51,19 @@ class Builder {
   }
 
   // The distinct pronunciations of a word as HTK keeps them: duplicates
-  // (same units and probability as an earlier one) dropped, then in
-  // reverse order because HTK prepends each instance to its list.
+  // (same units and probability as an earlier one) dropped unless
+  // REMDUPPRON is off, then in reverse order because HTK prepends each
+  // instance to its list.
   std::vector<const Pronunciation*> prons_of(const std::vector<Pronunciation>& all) {
     std::vector<const Pronunciation*> kept;
     for (const auto& p : all) {
       bool dup = false;
       for (const auto* k : kept)
-        if (k->units == p.units && k->prob == p.prob) dup = true;
-      if (!dup) kept.push_back(&p);
+        if (opt_.remove_duplicate_prons && k->units == p.units && k->prob == p.prob) dup = true;
+      if (!dup)
+        kept.push_back(&p);
+      else
+        ++net_.duplicate_prons;
     }
     return {kept.rbegin(), kept.rend()};
   }
@@ -188,6 +193,7 @@ class Builder {
   const Lattice& lat_;
   const Dictionary& dict_;
   const ModelLookup& models_;
+  NetworkOptions opt_;
   Network net_;
   std::vector<std::vector<PronInst>> insts_;
   std::vector<std::vector<NetLink>> pending_;
@@ -195,8 +201,22 @@ class Builder {
 
 }  // namespace
 
-Network expand_network(const Lattice& lat, const Dictionary& dict, const ModelLookup& models) {
-  return Builder(lat, dict, models).build();
+NetworkOptions network_options_from(const Config& cfg) {
+  NetworkOptions o;
+  o.remove_duplicate_prons = cfg.bool_or("HNET", "REMDUPPRON", true);
+  for (const char* name : {"FACTORLM", "FORCECXTEXP", "ALLOWXWRDEXP"})
+    if (cfg.bool_or("HNET", name, false))
+      raise(8230, strf("ExpandWordNet: HNET: %s = T is not supported (context-free networks, "
+                       "LM scores on word links only)", name));
+  if (auto s = cfg.get_string("HNET", "ADDSILPHONES"); s && !trim(*s).empty())
+    raise(8230, "ExpandWordNet: HNET: ADDSILPHONES is not supported; put the silence models "
+                "in the dictionary's pronunciations");
+  return o;
+}
+
+Network expand_network(const Lattice& lat, const Dictionary& dict, const ModelLookup& models,
+                       const NetworkOptions& opt) {
+  return Builder(lat, dict, models, opt).build();
 }
 
 Lattice lattice_from_words(const std::vector<std::string>& words, const std::string& boundary,

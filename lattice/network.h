@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "htkio/config.h"
 #include "lattice/dict.h"
 #include "lattice/slf.h"
 
@@ -48,17 +49,28 @@ struct Network {
   std::vector<NetNode> nodes;
   std::vector<NetLink> links;
   int initial = -1, final = -1;
+  int duplicate_prons = 0;  // pronunciation instances dropped as duplicates (HTK warns)
   // The counts HVite reports ("Created network with N nodes / L links").
   int num_nodes() const { return static_cast<int>(nodes.size()); }
   int num_links() const { return static_cast<int>(links.size()); }
   const NetLink* links_of(const NetNode& n) const { return links.data() + n.first_link; }
 };
 
+// HTK's HNET expansion settings that apply to context-free networks.
+struct NetworkOptions {
+  bool remove_duplicate_prons = true;  // HNET: REMDUPPRON
+};
+// Reads them from cfg. HNET settings that would change the network in ways
+// not implemented here (FACTORLM, ADDSILPHONES, FORCECXTEXP, ALLOWXWRDEXP
+// set) are HtkError 8230 rather than being ignored.
+NetworkOptions network_options_from(const Config& cfg);
+
 // Expands lat with dict. Errors as HTK: a word missing from the dictionary
 // (8251 "ReadLattice: Word X not in dict"), a unit without a model (8231
 // "GetHCIModel: Cannot find hmm [???-]X[+???]"), no start or end node
 // (8252). A dictionary entry for !NULL with units is used as a real word.
-Network expand_network(const Lattice& lat, const Dictionary& dict, const ModelLookup& models);
+Network expand_network(const Lattice& lat, const Dictionary& dict, const ModelLookup& models,
+                       const NetworkOptions& opt = {});
 
 // The word network of a transcription for forced alignment (HTK's
 // LatticeFromLabels): a chain of the words, with `boundary` (if not empty)

@@ -245,3 +245,31 @@ TEST(HVite, DataAndLabelFormatOptions) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("ERROR [+6270]"), std::string::npos) << r.err;
 }
+
+// A dictionary repeating two pronunciations: HTK drops the duplicates
+// (counted per network node: PoS once, SIL at both ends) and warns; with
+// HNET: REMDUPPRON = F it keeps them. Lines as HTK 3.4.1 printed them.
+TEST(HVite, DuplicatePronunciationsAsHtk) {
+  GraspDir d;
+  spit(d.tmp / "dict", slurp(golden("htk/dict")) + "PoS PoS\nSIL SIL\n");
+  spit(d.tmp / "keep.cfg", "HNET: REMDUPPRON = F\n");
+  const std::string h = golden("htk");
+  auto hvite = [&](const std::string& opts) {
+    return run(tool("HVite") + " -T 1 -C " + h + "/config " + opts + " -H " + h +
+                   "/hmm10/hmmdefs -i rec.mlf -w " + h + "/grasp.slf dict " + h +
+                   "/models.lst corpus/data/u2_test_001.usr",
+               d.tmp.path());
+  };
+  RunResult r = hvite("");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Read lattice with 23 nodes / 66 arcs\n"
+                       " WARNING [-8221]  InitPronHolders: Total of 3 duplicate pronunciations "
+                       "removed in HVite\n"
+                       "Created network with 45 nodes / 88 links\n"),
+            std::string::npos)
+      << r.out;
+  r = hvite("-C keep.cfg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Created network with 51 nodes / 131 links\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("WARNING"), std::string::npos) << r.out;
+}

@@ -211,3 +211,23 @@ TEST(HViteErrors, MissingNetworkFile) {
       << r.err;
   EXPECT_FALSE(d.has_output());
 }
+
+// Network settings HTK would apply but this network builder does not
+// implement are refused, not ignored.
+TEST(HViteErrors, UnsupportedNetworkSettings) {
+  ErrDir d;
+  const std::pair<const char*, const char*> cases[] = {
+      {"HNET: FACTORLM = T\n", "HNET: FACTORLM = T is not supported"},
+      {"HNET: ALLOWXWRDEXP = T\n", "HNET: ALLOWXWRDEXP = T is not supported"},
+      {"FORCECXTEXP = T\n", "HNET: FORCECXTEXP = T is not supported"},
+      {"HNET: ADDSILPHONES = \"sp sil\"\n", "HNET: ADDSILPHONES is not supported"},
+  };
+  for (const auto& [cfg, msg] : cases) {
+    spit(d.tmp / "net.cfg", cfg);
+    RunResult r = d.recognise("-C net.cfg", "one.scp");
+    EXPECT_NE(r.status, 0) << cfg;
+    EXPECT_NE(r.err.find(std::string("ERROR [+8230]  ExpandWordNet: ") + msg), std::string::npos)
+        << cfg << r.err;
+    EXPECT_FALSE(d.has_output()) << cfg;
+  }
+}
