@@ -20,11 +20,6 @@ double WordLattice::total_like(const LatticeArc& a) const {
   return static_cast<double>(f) + (nodes[a.end].is_word() ? static_cast<double>(word_pen) : 0.0);
 }
 
-double WordLattice::total_lm_like(const LatticeArc& a) const {
-  const float f = a.lmlike * lm_scale;
-  return static_cast<double>(f) + (nodes[a.end].is_word() ? static_cast<double>(word_pen) : 0.0);
-}
-
 std::vector<std::vector<int>> best_paths(const WordLattice& lat, int n) {
   const int nn = static_cast<int>(lat.nodes.size());
   const int na = static_cast<int>(lat.arcs.size());

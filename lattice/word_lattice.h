@@ -7,7 +7,6 @@
 //
 // Paths through it are read out as WordArcs, the words a label file lists.
 #pragma once
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,8 +47,6 @@ struct WordLattice {
   // HTK's LArcTotLike: the arc's total log score (no penalty for arcs into
   // nodes without a real word).
   double total_like(const LatticeArc& a) const;
-  // HTK's LArcTotLMLike: LM score, scaled, with the word penalty.
-  double total_lm_like(const LatticeArc& a) const;
 };
 
 // One word of a path through the lattice: the word, where it starts and

@@ -71,7 +71,6 @@ TEST(NBest, ScaledLmAndPenaltyDecide) {
   f.lat.word_pen = -100;
   EXPECT_DOUBLE_EQ(f.lat.total_like(f.lat.arcs[0]), -113.0);
   EXPECT_DOUBLE_EQ(f.lat.total_like(f.lat.arcs[3]), -1.0);
-  EXPECT_DOUBLE_EQ(f.lat.total_lm_like(f.lat.arcs[0]), -103.0);
   f.lat.arcs[1].aclike = -5;  // b: -5 - 3 = -8 beats a' (-11)
   auto paths = best_paths(f.lat, 2);
   ASSERT_EQ(paths.size(), 2u);
