@@ -21,8 +21,16 @@ constexpr int T_TOP = 1;
 
 ParmKind plain_kind(ParmKind k) { return k & ~(HASCRCC | HASCOMPX); }
 
-std::string duplicates_text(int n) {
-  return strf("InitPronHolders: Total of %d duplicate pronunciations removed", n);
+// HTK's warnings about the network it built, in its order.
+std::vector<std::pair<int, std::string>> network_warnings(const Network& net) {
+  std::vector<std::pair<int, std::string>> w;
+  if (net.duplicate_prons > 0)
+    w.push_back({8221, strf("InitPronHolders: Total of %d duplicate pronunciations removed",
+                            net.duplicate_prons)});
+  for (const auto& [pron, word] : net.tee_words)
+    w.push_back({8232, strf("ExpandWordNet: Pronunciation %d of %s is 'tee' word", pron,
+                            word.c_str())});
+  return w;
 }
 
 uint64_t next_serial() {
@@ -79,7 +87,7 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
       rep.printf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
                  static_cast<int>(lat.links.size()));
     im.net = std::make_unique<Network>(expand_network(lat, im.dict, model_lookup(), im.net_opts));
-    if (im.net->duplicate_prons > 0) rep.warning(8221, duplicates_text(im.net->duplicate_prons));
+    for (const auto& [code, text] : network_warnings(*im.net)) rep.warning(code, text);
     if (rep.tracing(T_TOP))
       rep.printf("Created network with %d nodes / %d links\n", im.net->num_nodes(),
                  im.net->num_links());
@@ -141,7 +149,7 @@ void HVite::process_into(const std::string& file, FileOutcome& out) const {
                       static_cast<int>(lat.nodes.size()), static_cast<int>(lat.links.size()));
   }
   Network net = expand_network(lat, impl_->dict, model_lookup(), impl_->net_opts);
-  if (net.duplicate_prons > 0) out.log += rep_.warning_line(8221, duplicates_text(net.duplicate_prons));
+  for (const auto& [code, text] : network_warnings(net)) out.log += rep_.warning_line(code, text);
   if (opt_.beam_inc <= 0.0) {
     decode(file, net, out, opt_.dec.gen_beam, false);
     return;

@@ -98,6 +98,7 @@ class Builder {
       w.lattice_node = li;
       // Model nodes first (in unit order), then the word end.
       std::vector<int> chain;
+      bool all_tee = !p->units.empty();
       for (const auto& unit : p->units) {
         NetNode h;
         h.kind = NetNode::Hmm;
@@ -105,9 +106,11 @@ class Builder {
         if (!models_(unit, &h.hmm, &tee))
           raise(8231, "GetHCIModel: Cannot find hmm [\?\?\?-]" + unit + "[+\?\?\?]");
         h.tr0 = tee;
+        all_tee = all_tee && tee;
         h.lattice_node = li;
         chain.push_back(new_node(h));
       }
+      if (all_tee) net_.tee_words.push_back({w.pron_num, p->word});
       int word = new_node(w);
       for (size_t k = 0; k + 1 < chain.size(); ++k) link_later(chain[k], chain[k + 1], 0.0f);
       if (!chain.empty()) link_later(chain.back(), word, 0.0f);

@@ -15,6 +15,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "htkio/config.h"
@@ -50,6 +51,9 @@ struct Network {
   std::vector<NetLink> links;
   int initial = -1, final = -1;
   int duplicate_prons = 0;  // pronunciation instances dropped as duplicates (HTK warns)
+  // Pronunciations (number, word) made of tee models only, one per
+  // instance in the network: a token can cross them in no time (HTK warns).
+  std::vector<std::pair<int, std::string>> tee_words;
   // The counts HVite reports ("Created network with N nodes / L links").
   int num_nodes() const { return static_cast<int>(nodes.size()); }
   int num_links() const { return static_cast<int>(links.size()); }

@@ -273,3 +273,25 @@ TEST(HVite, DuplicatePronunciationsAsHtk) {
   EXPECT_NE(r.out.find("Created network with 51 nodes / 131 links\n"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("WARNING"), std::string::npos) << r.out;
 }
+
+// A pronunciation made of tee models only can be crossed in no time; HTK
+// warns about each instance (HTK 3.4.1's lines for the same files).
+TEST(HVite, TeeWordWarningAsHtk) {
+  GraspDir d;
+  spit(d.tmp / "hmmdefs", golden_models_with_sp());
+  spit(d.tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
+  spit(d.tmp / "dict", slurp(source("tests/data/nbest/input/dict_sp")) + "REL sp\n");
+  const std::string h = golden("htk");
+  RunResult r = run(tool("HVite") + " -T 1 -C " + h + "/config -H hmmdefs -i rec.mlf -w " + h +
+                        "/grasp.slf dict models.lst corpus/data/u2_test_001.usr",
+                    d.tmp.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Read lattice with 23 nodes / 66 arcs\n"
+                       " WARNING [-8232]  ExpandWordNet: Pronunciation 3 of REL is 'tee' word in "
+                       "HVite\nCreated network with 71 nodes / 190 links\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("SIL TVI REL SIL  ==  [308 frames] 54.5036 [Ac=16787.1 LM=0.0] (Act=67.2)"),
+            std::string::npos)
+      << r.out;
+}
