@@ -24,6 +24,7 @@ class Builder {
 
   Network build() {
     check_words();
+    factor_lm();
     const int nn = static_cast<int>(lat_.nodes.size());
     insts_.resize(nn);
     for (int i = 0; i < nn; ++i) make_instances(i);
@@ -43,6 +44,25 @@ class Builder {
       if (n.word == "!NULL") continue;
       if (!dict_.find(n.word)) raise(8251, "ReadLattice: Word " + n.word + " not in dict");
     }
+  }
+
+  // HTK's InitPronHolders with FACTORLM: each node's best incoming LM
+  // score (single precision, as HTK's arcs hold it) is taken off its
+  // incoming arcs; the node's pronunciations get it back spread over
+  // their models' links.
+  void factor_lm() {
+    arc_lm_.resize(lat_.links.size());
+    for (size_t a = 0; a < lat_.links.size(); ++a) arc_lm_[a] = static_cast<float>(lat_.links[a].lm);
+    node_lm_.assign(lat_.nodes.size(), 0.0f);
+    if (!opt_.factor_lm) return;
+    std::vector<char> has_pred(lat_.nodes.size(), 0);
+    for (size_t a = 0; a < lat_.links.size(); ++a) {
+      const int e = lat_.links[a].end;
+      if (!has_pred[e] || arc_lm_[a] > node_lm_[e]) node_lm_[e] = arc_lm_[a];
+      has_pred[e] = 1;
+    }
+    for (size_t a = 0; a < lat_.links.size(); ++a)
+      arc_lm_[a] = static_cast<float>(static_cast<double>(arc_lm_[a]) - node_lm_[lat_.links[a].end]);
   }
 
   int new_node(NetNode n) {
@@ -112,8 +132,11 @@ class Builder {
       }
       if (all_tee) net_.tee_words.push_back({w.pron_num, p->word});
       int word = new_node(w);
-      for (size_t k = 0; k + 1 < chain.size(); ++k) link_later(chain[k], chain[k + 1], 0.0f);
-      if (!chain.empty()) link_later(chain.back(), word, 0.0f);
+      const float fct = chain.empty() ? 0.0f
+                                      : static_cast<float>(static_cast<double>(node_lm_[li]) /
+                                                           static_cast<int>(chain.size()));
+      for (size_t k = 0; k + 1 < chain.size(); ++k) link_later(chain[k], chain[k + 1], fct);
+      if (!chain.empty()) link_later(chain.back(), word, fct);
       insts_[li].push_back({p, chain.empty() ? word : chain.front(), word});
     }
   }
@@ -124,10 +147,9 @@ class Builder {
   }
 
   void connect_arcs() {
-    for (const auto& arc : lat_.links)
-      for (const auto& l : insts_[arc.start])
-        for (const auto& r : insts_[arc.end])
-          link_later(l.word, r.start, static_cast<float>(arc.lm));
+    for (size_t a = 0; a < lat_.links.size(); ++a)
+      for (const auto& l : insts_[lat_.links[a].start])
+        for (const auto& r : insts_[lat_.links[a].end]) link_later(l.word, r.start, arc_lm_[a]);
   }
 
   void connect_initial_final() {
@@ -197,6 +219,8 @@ class Builder {
   const Dictionary& dict_;
   const ModelLookup& models_;
   NetworkOptions opt_;
+  std::vector<float> arc_lm_;   // LM score of each lattice arc on the word links
+  std::vector<float> node_lm_;  // LM score factored into each lattice node's words
   Network net_;
   std::vector<std::vector<PronInst>> insts_;
   std::vector<std::vector<NetLink>> pending_;
@@ -207,7 +231,8 @@ class Builder {
 NetworkOptions network_options_from(const Config& cfg) {
   NetworkOptions o;
   o.remove_duplicate_prons = cfg.bool_or("HNET", "REMDUPPRON", true);
-  for (const char* name : {"FACTORLM", "FORCECXTEXP", "ALLOWXWRDEXP"})
+  o.factor_lm = cfg.bool_or("HNET", "FACTORLM", false);
+  for (const char* name : {"FORCECXTEXP", "ALLOWXWRDEXP"})
     if (cfg.bool_or("HNET", name, false))
       raise(8230, strf("ExpandWordNet: HNET: %s = T is not supported (context-free networks, "
                        "LM scores on word links only)", name));

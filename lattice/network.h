@@ -63,10 +63,14 @@ struct Network {
 // HTK's HNET expansion settings that apply to context-free networks.
 struct NetworkOptions {
   bool remove_duplicate_prons = true;  // HNET: REMDUPPRON
+  // HNET: FACTORLM: the best LM score into each word moves from the word
+  // links onto the links inside the word, in equal parts per model, so
+  // that it counts earlier for pruning.
+  bool factor_lm = false;
 };
 // Reads them from cfg. HNET settings that would change the network in ways
-// not implemented here (FACTORLM, ADDSILPHONES, FORCECXTEXP, ALLOWXWRDEXP
-// set) are HtkError 8230 rather than being ignored.
+// not implemented here (ADDSILPHONES, FORCECXTEXP, ALLOWXWRDEXP set) are
+// HtkError 8230 rather than being ignored.
 NetworkOptions network_options_from(const Config& cfg);
 
 // Expands lat with dict. Errors as HTK: a word missing from the dictionary

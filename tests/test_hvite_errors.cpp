@@ -217,7 +217,6 @@ TEST(HViteErrors, MissingNetworkFile) {
 TEST(HViteErrors, UnsupportedNetworkSettings) {
   ErrDir d;
   const std::pair<const char*, const char*> cases[] = {
-      {"HNET: FACTORLM = T\n", "HNET: FACTORLM = T is not supported"},
       {"HNET: ALLOWXWRDEXP = T\n", "HNET: ALLOWXWRDEXP = T is not supported"},
       {"FORCECXTEXP = T\n", "HNET: FORCECXTEXP = T is not supported"},
       {"HNET: ADDSILPHONES = \"sp sil\"\n", "HNET: ADDSILPHONES is not supported"},

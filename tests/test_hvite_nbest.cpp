@@ -40,6 +40,7 @@ struct NBestDir {
     spit(tmp / "dict_sp", slurp(source("tests/data/nbest/input/dict_sp")));
     spit(tmp / "grasp_lm.slf", slurp(source("tests/data/nbest/input/grasp_lm.slf")));
     spit(tmp / "loops.slf", slurp(source("tests/data/nbest/input/loops.slf")));
+    spit(tmp / "flm.cfg", "HNET: FACTORLM = T\n");
     run("mkdir -p out/lat out/fa out/al out/sp", tmp.path());
   }
   // Line n (from 1) of commands.txt with our HVite, plus extra options.
@@ -104,6 +105,20 @@ TEST(HViteNBest, TeeModelsVariantsTagsAndLmScoresAsHtk) {
 TEST(HViteNBest, ListsWithManyDuplicatePathsAsHtk) {
   NBestDir d;
   d.expect_command_as_htk(7, {"loops.mlf"}, "cmd7.log");
+}
+
+// HNET: FACTORLM moves each word's LM score inside the word: other
+// pruning, other paths and scores, as HTK.
+TEST(HViteNBest, FactoredLmScoresAsHtk) {
+  NBestDir d;
+  d.expect_command_as_htk(8, {"flm.mlf"}, "cmd8.log");
+  // The same command without the setting gives other output.
+  std::string line = commands().at(7);
+  line.replace(line.find(" -C flm.cfg"), 11, "");
+  line.replace(0, 5, tool("HVite"));
+  RunResult plain = run(line, d.tmp.path());
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(d.out("flm.mlf"), expected("flm.mlf"));
 }
 
 TEST(HViteNBest, ThreadsGiveIdenticalListsAndLattices) {
