@@ -70,18 +70,48 @@ class Builder {
     return static_cast<int>(net_.nodes.size()) - 1;
   }
 
-  // The distinct pronunciations of a word as HTK keeps them: duplicates
-  // (same units and probability as an earlier one) dropped unless
-  // REMDUPPRON is off, then in reverse order because HTK prepends each
-  // instance to its list.
-  std::vector<const Pronunciation*> prons_of(const std::vector<Pronunciation>& all) {
-    std::vector<const Pronunciation*> kept;
+  // One pronunciation as the network uses it: its units, with the
+  // ADDSILPHONES changes.
+  struct Variant {
+    const Pronunciation* pron;
+    std::vector<std::string> units;
+  };
+
+  // The pronunciation instances of a word as HTK's InitPronHolders makes
+  // them: with ADDSILPHONES a trailing silence unit ("-x" or "x") is
+  // stripped and one instance made per added unit ("+x" or "x"; "+" alone
+  // adds nothing); duplicates (same units and probability as an earlier
+  // one) are dropped unless REMDUPPRON is off; the list is in reverse
+  // order because HTK prepends each instance to it.
+  std::vector<Variant> variants_of(const std::vector<Pronunciation>& all) {
+    std::vector<Variant> made;
     for (const auto& p : all) {
+      size_t n = p.units.size();
+      if (n > 0)
+        for (const auto& s : opt_.strip_units)
+          if (p.units.back() == s) {
+            --n;
+            break;
+          }
+      if (p.units.empty() || opt_.add_units.empty() || n == 0) {
+        if (n == 0) n = p.units.size();
+        made.push_back({&p, {p.units.begin(), p.units.begin() + n}});
+        continue;
+      }
+      for (const auto& add : opt_.add_units) {
+        Variant v{&p, {p.units.begin(), p.units.begin() + n}};
+        if (!add.empty()) v.units.push_back(add);
+        made.push_back(std::move(v));
+      }
+    }
+    std::vector<Variant> kept;
+    for (auto& v : made) {
       bool dup = false;
-      for (const auto* k : kept)
-        if (opt_.remove_duplicate_prons && k->units == p.units && k->prob == p.prob) dup = true;
+      for (const auto& k : kept)
+        if (opt_.remove_duplicate_prons && k.units == v.units && k.pron->prob == v.pron->prob)
+          dup = true;
       if (!dup)
-        kept.push_back(&p);
+        kept.push_back(std::move(v));
       else
         ++net_.duplicate_prons;
     }
@@ -108,7 +138,8 @@ class Builder {
       insts_[li].push_back({nullptr, id, id});
       return;
     }
-    for (const Pronunciation* p : prons_of(*prons)) {
+    for (const Variant& var : variants_of(*prons)) {
+      const Pronunciation* p = var.pron;
       NetNode w;
       w.kind = NetNode::Word;
       w.tr0 = true;
@@ -118,8 +149,8 @@ class Builder {
       w.lattice_node = li;
       // Model nodes first (in unit order), then the word end.
       std::vector<int> chain;
-      bool all_tee = !p->units.empty();
-      for (const auto& unit : p->units) {
+      bool all_tee = !var.units.empty();
+      for (const auto& unit : var.units) {
         NetNode h;
         h.kind = NetNode::Hmm;
         bool tee = false;
@@ -236,9 +267,13 @@ NetworkOptions network_options_from(const Config& cfg) {
     if (cfg.bool_or("HNET", name, false))
       raise(8230, strf("ExpandWordNet: HNET: %s = T is not supported (context-free networks, "
                        "LM scores on word links only)", name));
-  if (auto s = cfg.get_string("HNET", "ADDSILPHONES"); s && !trim(*s).empty())
-    raise(8230, "ExpandWordNet: HNET: ADDSILPHONES is not supported; put the silence models "
-                "in the dictionary's pronunciations");
+  if (auto s = cfg.get_string("HNET", "ADDSILPHONES"))
+    for (const std::string& w : split_ws(*s)) {
+      const char sign = w[0] == '+' || w[0] == '-' ? w[0] : 0;
+      const std::string unit = sign ? w.substr(1) : w;
+      if (sign != '-') o.add_units.push_back(unit);
+      if (sign != '+' && !unit.empty()) o.strip_units.push_back(unit);
+    }
   return o;
 }
 

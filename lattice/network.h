@@ -67,10 +67,13 @@ struct NetworkOptions {
   // links onto the links inside the word, in equal parts per model, so
   // that it counts earlier for pruning.
   bool factor_lm = false;
+  // HNET: ADDSILPHONES: units stripped from the end of a pronunciation,
+  // and units added to it (one variant each; "" adds nothing).
+  std::vector<std::string> strip_units, add_units;
 };
 // Reads them from cfg. HNET settings that would change the network in ways
-// not implemented here (ADDSILPHONES, FORCECXTEXP, ALLOWXWRDEXP set) are
-// HtkError 8230 rather than being ignored.
+// not implemented here (FORCECXTEXP, ALLOWXWRDEXP set) are HtkError 8230
+// rather than being ignored.
 NetworkOptions network_options_from(const Config& cfg);
 
 // Expands lat with dict. Errors as HTK: a word missing from the dictionary

@@ -295,3 +295,30 @@ TEST(HVite, TeeWordWarningAsHtk) {
             std::string::npos)
       << r.out;
 }
+
+// HNET: ADDSILPHONES = "sp SIL": a trailing SIL is stripped and each
+// pronunciation made twice, ending in sp and in SIL (HTK 3.4.1's lines).
+TEST(HVite, AddedSilenceUnitsAsHtk) {
+  GraspDir d;
+  spit(d.tmp / "hmmdefs", golden_models_with_sp());
+  spit(d.tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
+  spit(d.tmp / "dict", slurp(source("tests/data/nbest/input/dict_sp")));
+  spit(d.tmp / "sil.cfg", "HNET: ADDSILPHONES = \"sp SIL\"\n");
+  const std::string h = golden("htk");
+  RunResult r = run(tool("HVite") + " -T 1 -C " + h + "/config -C sil.cfg -H hmmdefs -i rec.mlf -w " +
+                        h + "/grasp.slf dict models.lst corpus/data/u2_test_001.usr",
+                    d.tmp.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(" WARNING [-8221]  InitPronHolders: Total of 4 duplicate pronunciations "
+                       "removed in HVite\n"
+                       " WARNING [-8232]  ExpandWordNet: Pronunciation 2 of SIL is 'tee' word in "
+                       "HVite\n"
+                       " WARNING [-8232]  ExpandWordNet: Pronunciation 2 of SIL is 'tee' word in "
+                       "HVite\n"
+                       "Created network with 153 nodes / 500 links\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("SIL TVI REL SIL  ==  [308 frames] 54.4962 [Ac=16784.8 LM=0.0] (Act=147.3)"),
+            std::string::npos)
+      << r.out;
+}

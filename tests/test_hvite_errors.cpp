@@ -219,7 +219,6 @@ TEST(HViteErrors, UnsupportedNetworkSettings) {
   const std::pair<const char*, const char*> cases[] = {
       {"HNET: ALLOWXWRDEXP = T\n", "HNET: ALLOWXWRDEXP = T is not supported"},
       {"FORCECXTEXP = T\n", "HNET: FORCECXTEXP = T is not supported"},
-      {"HNET: ADDSILPHONES = \"sp sil\"\n", "HNET: ADDSILPHONES is not supported"},
   };
   for (const auto& [cfg, msg] : cases) {
     spit(d.tmp / "net.cfg", cfg);
