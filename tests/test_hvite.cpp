@@ -30,6 +30,11 @@ struct GraspDir {
     return hvite(opts + " -S " + s + " -w " + golden("htk/grasp.slf"), "");
   }
   std::string out(const std::string& rel) const { return slurp(tmp / rel); }
+  // hmmdefs and models.lst here: the golden models plus the tee model sp.
+  void add_sp_models() const {
+    spit(tmp / "hmmdefs", golden_models_with_sp());
+    spit(tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
+  }
 };
 
 // The text's first prefix.size() characters, to compare a file's head.
@@ -174,8 +179,7 @@ TEST(HVite, TeeModelsPronunciationProbsAndOutputSymbolsAsHtk) {
   // An "sp" tee model (1 emitting state, copied from SIL's third state,
   // entry->exit 0.3) after some words; GARB with two weighted
   // pronunciations; REL printed as RELEASE, SIL printed as nothing.
-  spit(d.tmp / "hmmdefs", golden_models_with_sp());
-  spit(d.tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
+  d.add_sp_models();
   spit(d.tmp / "dict",
        "Add Add sp\nCMF CMF\nGARB 0.7 GARB\nGARB 0.3 GARB sp\nLat Lat\nPE PE\nPMF PMF sp\n"
        "PoD PoD\nPoE PoE\nPoH PoH\nPoI PoI\nPoS PoS\nREL [RELEASE] REL sp\nSIL [] SIL\n"
@@ -278,8 +282,7 @@ TEST(HVite, DuplicatePronunciationsAsHtk) {
 // warns about each instance (HTK 3.4.1's lines for the same files).
 TEST(HVite, TeeWordWarningAsHtk) {
   GraspDir d;
-  spit(d.tmp / "hmmdefs", golden_models_with_sp());
-  spit(d.tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
+  d.add_sp_models();
   spit(d.tmp / "dict", slurp(source("tests/data/nbest/input/dict_sp")) + "REL sp\n");
   const std::string h = golden("htk");
   RunResult r = run(tool("HVite") + " -T 1 -C " + h + "/config -H hmmdefs -i rec.mlf -w " + h +
@@ -300,8 +303,7 @@ TEST(HVite, TeeWordWarningAsHtk) {
 // pronunciation made twice, ending in sp and in SIL (HTK 3.4.1's lines).
 TEST(HVite, AddedSilenceUnitsAsHtk) {
   GraspDir d;
-  spit(d.tmp / "hmmdefs", golden_models_with_sp());
-  spit(d.tmp / "models.lst", slurp(golden("htk/models.lst")) + "sp\n");
+  d.add_sp_models();
   spit(d.tmp / "dict", slurp(source("tests/data/nbest/input/dict_sp")));
   spit(d.tmp / "sil.cfg", "HNET: ADDSILPHONES = \"sp SIL\"\n");
   const std::string h = golden("htk");
