@@ -58,8 +58,7 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
     buf_rel_.assign(static_cast<size_t>(maxn) * ntok_, rel_max());
     merge_tmp_.resize(ntok_);
     pass_tmp_.resize(ntok_);
-    aux_.assign(n, 0);
-    merge_nodes_.resize(ntok_);
+    merge_words_.resize(ntok_);
   }
 }
 

@@ -214,7 +214,7 @@ class Decoder {
   std::vector<RelTok*> rel_of_;
   std::vector<int> buf_n_;
   std::vector<RelTok> buf_rel_, merge_tmp_, pass_tmp_;
-  std::vector<int> aux_, merge_nodes_;
+  std::vector<int> merge_words_;
   std::vector<AltRec> alts_;
 
   int emitted_ = -1;        // last path record returned by take_final_words

@@ -55,24 +55,22 @@ void Decoder::merge(Tok& res, int& res_n, RelTok* res_set, const Tok& cmp, int s
     other_n = src_n;
   }
   const float diff = static_cast<float>(res.like - other.like);
-  // aux_[word node] = 1 + the index of a token of res with that history.
-  int null_aux = 0, nmarked = 0;
-  int* marked = merge_nodes_.data();
-  for (int i = 0; i < res_n; ++i) {
-    const int w = res_set[i].word;
-    if (w < 0) {
-      null_aux = i + 1;
-    } else {
-      aux_[w] = i + 1;
-      marked[nmarked++] = w;
-    }
-  }
+  // The histories res had before the merge: HTK looks a token's history up
+  // there (its last place, HTK's node->aux) and searches on from it.
+  const int n0 = res_n;
+  int* before = merge_words_.data();
+  for (int i = 0; i < n0; ++i) before[i] = res_set[i].word;
   const float limit = static_cast<float>(nthresh_ - other.like);
   for (int i = 0; i < other_n; ++i) {
     const RelTok& cur = other_set[i];
     if (cur.like < limit) break;
     const int w = cur.word;
-    const int aux = w < 0 ? null_aux : aux_[w];
+    int aux = 0;
+    for (int k = n0 - 1; k >= 0; --k)
+      if (before[k] == w) {
+        aux = k + 1;
+        break;
+      }
     const float like = cur.like - diff;
     RelTok* mch = nullptr;
     // The token with the same history, if it is still in the set.
@@ -97,7 +95,6 @@ void Decoder::merge(Tok& res, int& res_n, RelTok* res_set, const Tok& cmp, int s
       *mch = RelTok{like, cur.lm, cur.path, cur.align, cur.word};
     }
   }
-  for (int i = 0; i < nmarked; ++i) aux_[marked[i]] = 0;
 }
 
 // A new state or model alignment record for every token of a set, all
