@@ -9,10 +9,6 @@
 
 namespace ghtk {
 
-namespace {
-bool real_word(const Pronunciation* p) { return p && p->word != "!NULL"; }
-}  // namespace
-
 void Decoder::build_lattice(const Tok& end, int end_n, const RelTok* end_set,
                             WordLattice& lat) const {
   // A word end's branches: its best token's history, then the alternatives.
@@ -100,7 +96,7 @@ void Decoder::build_lattice(const Tok& end, int end_n, const RelTok* end_set,
     a.start = b.prev >= 0 ? num[b.prev] : 0;
     a.end = end_node;
     const double prlk = b.prev >= 0 ? paths_[b.prev].like : 0.0;
-    const float wp = real_word(pron) ? wordpen_ : 0.0f;
+    const float wp = is_real_word(pron) ? wordpen_ : 0.0f;
     float ac = static_cast<float>(b.like - prlk - b.lm * scale_ - wp);
     if (pron) {
       ac -= pron->log_prob() * pscale_;

@@ -85,9 +85,8 @@ std::vector<std::vector<int>> best_paths(const WordLattice& lat, int n) {
     const LatticeNode& b = lat.nodes[lat.arcs[entries[y].arc].end];
     if (a.has_word != b.has_word) return false;
     if (!a.has_word) return true;
-    const std::string& wa = a.pron ? a.pron->word : std::string("!NULL");
-    const std::string& wb = b.pron ? b.pron->word : std::string("!NULL");
-    return wa == wb;
+    static const std::string null_word = "!NULL";
+    return (a.pron ? a.pron->word : null_word) == (b.pron ? b.pron->word : null_word);
   };
   auto same_words = [&](int x, int y) {
     for (;;) {

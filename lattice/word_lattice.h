@@ -22,6 +22,10 @@ struct AlignSeg {
   double like = 0;   // log likelihood of the segment
 };
 
+// A pronunciation of a real word: HTK gives no word penalty to !NULL
+// (nor to no word at all).
+inline bool is_real_word(const Pronunciation* p) { return p && p->word != "!NULL"; }
+
 struct LatticeNode {
   int frame = 0;                        // the word boundary's time, in frames
   bool has_word = true;                 // false: lattice start and end (no word at all)
@@ -29,8 +33,7 @@ struct LatticeNode {
   int variant = 1;                      // pronunciation number (SLF v=)
   std::string tag;                      // SLF s= of the network node
   double score = 0;                     // best path score at the node
-  // A real word (HTK gives no word penalty to arcs into other nodes).
-  bool is_word() const { return pron && pron->word != "!NULL"; }
+  bool is_word() const { return is_real_word(pron); }
 };
 
 struct LatticeArc {
