@@ -75,8 +75,18 @@ class Writer {
   explicit Writer(const HtkAccFormat& f) : f_(f) {}
   void name(const std::string& s) { out_ += rewrite_string(s, '"') + "\n"; }
   // HTK's WriteInt / WriteFloat: " %d" / " %e" text, or the 4 bytes.
-  void integer(int32_t v, bool binary) { put(v, binary, " %d"); }
-  void real(float v, bool binary) { put(static_cast<double>(v), binary, " %e"); }
+  void integer(int32_t v, bool binary) {
+    if (binary)
+      word(bits(v));
+    else
+      out_ += strf(" %d", v);
+  }
+  void real(float v, bool binary) {
+    if (binary)
+      word(bits(v));
+    else
+      out_ += strf(" %e", v);
+  }
   void newline() {
     if (!f_.binary) out_ += '\n';
   }
@@ -84,19 +94,11 @@ class Writer {
 
  private:
   template <class T>
-  void put(T v, bool binary, const char* text_form) {
-    if (!binary) {
-      out_ += strf(text_form, v);
-      return;
-    }
+  static uint32_t bits(T v) {
+    static_assert(sizeof(T) == 4, "HTK writes 4-byte numbers");
     uint32_t u;
-    if constexpr (sizeof(T) == 4) {
-      std::memcpy(&u, &v, 4);
-    } else {
-      const float f = static_cast<float>(v);
-      std::memcpy(&u, &f, 4);
-    }
-    word(u);
+    std::memcpy(&u, &v, 4);
+    return u;
   }
   void word(uint32_t u) {
     for (int i = 0; i < 4; ++i) {
