@@ -153,9 +153,8 @@ void AccTotals::save(const std::string& path, uint64_t fingerprint) const {
   write_file_atomic(path, out);
 }
 
-AccTotals AccTotals::load(const std::string& path, uint64_t fingerprint, size_t size,
-                          size_t n_models) {
-  const std::string data = read_file(path, 7350, "LoadAccs");
+AccTotals AccTotals::parse(const std::string& data, const std::string& path, uint64_t fingerprint,
+                           size_t size, size_t n_models) {
   size_t pos = 0;
   auto get = [&](void* p, size_t n) {
     if (pos + n > data.size())

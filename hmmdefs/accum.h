@@ -92,11 +92,11 @@ class AccTotals {
   // fingerprint of the model set (so files of another set are refused),
   // then the totals. Written atomically.
   void save(const std::string& path, uint64_t fingerprint) const;
-  // Reads a file written by save(); throws HtkError 7350 naming the file
-  // when it is not an accumulator file, 7351 when it belongs to another
-  // model set (fingerprint or size differ).
-  static AccTotals load(const std::string& path, uint64_t fingerprint, size_t size,
-                        size_t n_models);
+  // The contents of a file written by save() (read from path); throws
+  // HtkError 7350 naming the file when it is not an accumulator file,
+  // 7351 when it belongs to another model set (fingerprint or size differ).
+  static AccTotals parse(const std::string& data, const std::string& path, uint64_t fingerprint,
+                         size_t size, size_t n_models);
 
  private:
   std::vector<__int128> val_;

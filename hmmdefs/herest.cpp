@@ -337,7 +337,7 @@ void Trainer::add_acc_file(const std::string& path) {
   if (looks_like_htk_accs(data))
     totals_.add(parse_htk_accs(data, path, flat_, layout_, htk_format()));
   else
-    totals_.add(AccTotals::load(path, fingerprint_, layout_.size, flat_.models.size()));
+    totals_.add(AccTotals::parse(data, path, fingerprint_, layout_.size, flat_.models.size()));
 }
 
 std::string Trainer::format_stats() const {
