@@ -1,5 +1,6 @@
 #include "lattice/network.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "htkio/error.h"
@@ -106,14 +107,14 @@ class Builder {
     }
     std::vector<Variant> kept;
     for (auto& v : made) {
-      bool dup = false;
-      for (const auto& k : kept)
-        if (opt_.remove_duplicate_prons && k.units == v.units && k.pron->prob == v.pron->prob)
-          dup = true;
-      if (!dup)
-        kept.push_back(std::move(v));
-      else
+      const bool dup = opt_.remove_duplicate_prons &&
+                       std::any_of(kept.begin(), kept.end(), [&](const Variant& k) {
+                         return k.units == v.units && k.pron->prob == v.pron->prob;
+                       });
+      if (dup)
         ++net_.duplicate_prons;
+      else
+        kept.push_back(std::move(v));
     }
     return {kept.rbegin(), kept.rend()};
   }
