@@ -147,6 +147,43 @@ TEST(HERestHtkAccs, FilesOfOtherModelsOrDamagedAreErrors) {
   r = a.herest("-p 0 -M out", "short.acc");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("ERROR [+7350]  LoadAccs: short.acc:"), std::string::npos) << r.err;
+  // Read as if means were not updated: the blocks fall out of step and the
+  // marker is not where HTK expects it.
+  r = a.herest("-u tvw -p 0 -M out", hacc("HER1.acc"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ERROR [+7150]  CheckMarker: Marker Expected in Dump File"),
+            std::string::npos)
+      << r.err;
+  // Bytes after the closing totals.
+  spit(a.d / "long.acc", slurp(hacc("HER1.acc")) + "extra");
+  r = a.herest("-p 0 -M out", "long.acc");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("LoadAccs: long.acc: unexpected data after the totals"), std::string::npos)
+      << r.err;
+  // A text file with a word where a number belongs, and a name without
+  // its closing quote.
+  spit(a.d / "text.cfg", "BINARYACCFORMAT = F\n");
+  spit(a.d / "word.acc", "\"PE\"\n one\n");
+  r = a.herest("-C text.cfg -p 0 -M out", "word.acc");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("LoadAccs: word.acc: integer expected"), std::string::npos) << r.err;
+  spit(a.d / "open.acc", "\"PE");
+  r = a.herest("-p 0 -M out", "open.acc");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("LoadAccs: open.acc: unterminated model name"), std::string::npos) << r.err;
+  spit(a.d / "eol.acc", "\"PE\" 1");
+  r = a.herest("-p 0 -M out", "eol.acc");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ERROR [+7150]  CheckPName: Cant find EOL in eol.acc"), std::string::npos)
+      << r.err;
+  // Something else where the second model's name belongs.
+  const std::string one = slurp(hacc("HER1.acc"));
+  const size_t marker = one.find(std::string("\x00\x01\xe2\x40", 4));
+  ASSERT_NE(marker, std::string::npos);
+  spit(a.d / "junk.acc", one.substr(0, marker + 4) + "junk");
+  r = a.herest("-p 0 -M out", "junk.acc");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("LoadAccs: junk.acc: model name expected"), std::string::npos) << r.err;
   spit(a.d / "bad.cfg", "HEREST: ACCFORMAT = FLOAT\n");
   r = a.herest("-C bad.cfg -p 1 -S s1.scp -M acc");
   EXPECT_NE(r.status, 0);
