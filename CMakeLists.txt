@@ -15,59 +15,73 @@ find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 
-# Each library is every .cpp of its folder: a module is one file pair, and
-# adding one needs no edit here.
-function(ghtk_library name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${name}/*.cpp)
-  if(sources)
-    add_library(${name} STATIC ${sources})
-    target_link_libraries(${name} PUBLIC ${ARGN})
-  else()
-    add_library(${name} INTERFACE)
-    target_link_libraries(${name} INTERFACE ${ARGN})
-  endif()
+# One static library per room (a folder of one concern), named ghtk_ROOM,
+# made of every .cpp of the folder, so adding a module needs no edit here.
+# The dependencies listed are the rooms the folder's includes name: the
+# arrows of the architecture (README), pointing one way.
+function(ghtk_room name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(ghtk_${name} STATIC ${sources})
+  target_include_directories(ghtk_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ghtk_${name} PUBLIC ${ARGN})
 endfunction()
 
-ghtk_library(htkio Eigen3::Eigen Boost::program_options Threads::Threads)
-target_include_directories(htkio PUBLIC ${CMAKE_SOURCE_DIR})
-ghtk_library(hmmdefs htkio)
-ghtk_library(lattice hmmdefs htkio)
-# The paper's own pieces: glove simulator, feature mapping, segmentation
-# metrics and the report (SVG, HTML).
-ghtk_library(grasp lattice hmmdefs htkio)
+# htkio: the base, then HTK's file formats.
+ghtk_room(base htkio/base Boost::program_options Threads::Threads)
+ghtk_room(parm htkio/parm ghtk_base Eigen3::Eigen)
+ghtk_room(labels htkio/labels ghtk_base)
+ghtk_room(slf htkio/slf ghtk_base)
+ghtk_room(dict htkio/dict ghtk_slf ghtk_base)
+# hmmdefs: the model set, its files, training and editing.
+ghtk_room(model hmmdefs/model ghtk_parm ghtk_labels ghtk_base)
+ghtk_room(mmf hmmdefs/mmf ghtk_model ghtk_base)
+ghtk_room(train hmmdefs/train ghtk_mmf ghtk_model ghtk_parm ghtk_labels ghtk_base)
+ghtk_room(edit hmmdefs/edit ghtk_mmf ghtk_model ghtk_base)
+# lattice: word networks, their expansion to models, the decoder.
+ghtk_room(wordnet lattice/wordnet ghtk_dict ghtk_slf ghtk_base)
+ghtk_room(network lattice/network ghtk_dict ghtk_slf ghtk_base)
+ghtk_room(decoder lattice/decoder ghtk_network ghtk_model ghtk_labels ghtk_dict ghtk_slf ghtk_base)
+# transcription: scoring (HResults) and editing (HLEd) of label files.
+ghtk_room(scoring transcription/scoring ghtk_labels ghtk_base)
+ghtk_room(editing transcription/editing ghtk_labels ghtk_dict ghtk_base)
+# tools: each tool's driver (the loop over files, outputs, threads).
+ghtk_room(tools tools ghtk_decoder ghtk_network ghtk_wordnet ghtk_train ghtk_edit ghtk_mmf
+          ghtk_scoring ghtk_editing ghtk_parm ghtk_labels ghtk_dict ghtk_slf ghtk_base)
+# The paper's own pieces: glove simulator, segmentation metrics, report.
+ghtk_room(grasp grasp ghtk_labels ghtk_base)
 
 # One executable per bin/NAME.cpp, named NAME (HList, HCopy, ...).
-file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bin/*.cpp)
+file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bin/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(tool ${src} NAME_WE)
   add_executable(${tool} ${src})
-  target_link_libraries(${tool} PRIVATE grasp lattice hmmdefs htkio)
-  set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  target_link_libraries(${tool} PRIVATE ghtk_tools ghtk_grasp)
+  set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   list(APPEND TOOL_TARGETS ${tool})
 endforeach()
 
 # Benchmarks: bench/NAME.cpp, built but never run by the tests.
-file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(b ${src} NAME_WE)
   add_executable(${b} ${src})
-  target_link_libraries(${b} PRIVATE grasp lattice hmmdefs htkio)
-  set_target_properties(${b} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  target_link_libraries(${b} PRIVATE ghtk_tools ghtk_grasp)
+  set_target_properties(${b} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
 
-# Tests: one executable per tests/test_*.cpp, so one module's broken test
-# never hides another's.
+# Tests: tests/ROOM/.../test_NAME.cpp, one executable each, so one module's
+# broken test never hides another's. Golden data (HTK 3.4.1's outputs) is
+# in tests/golden.
 enable_testing()
 include(GoogleTest)
-set(GOLDEN_DIR ${CMAKE_SOURCE_DIR}/../shared/htk-golden CACHE PATH "HTK 3.4.1 golden data")
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
-file(GLOB TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.cpp)
+file(GLOB TEST_SUPPORT CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/support/*.cpp)
 add_library(testsupport STATIC ${TEST_SUPPORT})
-target_link_libraries(testsupport PUBLIC grasp lattice hmmdefs htkio GTest::gtest)
+target_link_libraries(testsupport PUBLIC ghtk_tools ghtk_grasp GTest::gtest)
 target_compile_definitions(testsupport PUBLIC
-  GOLDEN_DIR="${GOLDEN_DIR}"
-  TOOL_DIR="${CMAKE_BINARY_DIR}/bin"
-  SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/grasp"
+  TOOL_DIR="${PROJECT_BINARY_DIR}/bin"
+  SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(src ${TEST_SOURCES})
   get_filename_component(t ${src} NAME_WE)
   add_executable(${t} ${src})

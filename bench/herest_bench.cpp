@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/herest.h"
-#include "hmmdefs/mmf.h"
-#include "htkio/config.h"
-#include "htkio/files.h"
-#include "htkio/label.h"
-#include "htkio/report.h"
-#include "htkio/strings.h"
+#include "hmmdefs/train/embedded_trainer.h"
+#include "hmmdefs/mmf/mmf.h"
+#include "htkio/base/config.h"
+#include "htkio/base/files.h"
+#include "htkio/labels/label.h"
+#include "htkio/base/report.h"
+#include "htkio/base/strings.h"
 
 using namespace ghtk;
 

@@ -19,17 +19,17 @@
 #include <thread>
 #include <vector>
 
-#include "hmmdefs/mmf.h"
-#include "htkio/cmdline.h"
-#include "htkio/config.h"
-#include "htkio/files.h"
-#include "htkio/label.h"
-#include "htkio/parm.h"
-#include "htkio/strings.h"
-#include "lattice/decoder.h"
-#include "lattice/hvite_labels.h"
-#include "lattice/network.h"
-#include "lattice/slf.h"
+#include "hmmdefs/mmf/mmf.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/config.h"
+#include "htkio/base/files.h"
+#include "htkio/labels/label.h"
+#include "htkio/parm/parm.h"
+#include "htkio/base/strings.h"
+#include "lattice/decoder/decoder.h"
+#include "lattice/decoder/decode_labels.h"
+#include "lattice/network/network.h"
+#include "htkio/slf/slf.h"
 
 using namespace ghtk;
 
@@ -155,7 +155,7 @@ void write_loop_task(const std::string& dir, const std::vector<Observations>& ut
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string golden = argc > 1 ? argv[1] : "../shared/htk-golden";
+  std::string golden = argc > 1 ? argv[1] : "tests/golden/grasp";
   std::string dir = argc > 2 ? argv[2] : "/tmp/hvite_bench";
   int repeats = argc > 3 ? std::atoi(argv[3]) : 20;
   std::system(("mkdir -p " + dir).c_str());

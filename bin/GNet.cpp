@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <vector>
 
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/files.h"
-#include "htkio/strings.h"
-#include "lattice/dot.h"
-#include "lattice/hparse.h"
-#include "lattice/netcheck.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
+#include "htkio/base/strings.h"
+#include "lattice/wordnet/dot.h"
+#include "lattice/wordnet/grammar.h"
+#include "lattice/wordnet/net_check.h"
 
 using namespace ghtk;
 

@@ -6,10 +6,10 @@
 
 #include "grasp/mlf_scoring.h"
 #include "grasp/report.h"
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/files.h"
-#include "htkio/strings.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
+#include "htkio/base/strings.h"
 
 using namespace ghtk;
 using namespace ghtk::grasp;

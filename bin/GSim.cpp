@@ -3,8 +3,8 @@
 // captures, a reference MLF and training/test script files.
 #include "grasp/capture_io.h"
 #include "grasp/simulator.h"
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
 
 using namespace ghtk;
 

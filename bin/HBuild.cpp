@@ -1,13 +1,13 @@
 // HBuild: build a word network from a word list (word loop), a back-off
 // bigram (-n), a matrix bigram (-m) or a word-pair grammar (-w), or flatten
 // a multi-level lattice (-x).
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "lattice/hbuild.h"
-#include "lattice/hbuild_bigram.h"
-#include "lattice/hbuild_matrix.h"
-#include "lattice/hbuild_wordpair.h"
-#include "lattice/wordnet.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "lattice/wordnet/word_loop.h"
+#include "lattice/wordnet/bigram_net.h"
+#include "lattice/wordnet/matrix_bigram.h"
+#include "lattice/wordnet/word_pair_grammar.h"
+#include "lattice/wordnet/net_queries.h"
 
 using namespace ghtk;
 

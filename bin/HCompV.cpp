@@ -1,9 +1,9 @@
 // HCompV: global mean and variance of training data into a prototype HMM,
 // and variance floor macros (HTK 3.4.1 compatible).
 #include "bin/train_args.h"
-#include "htkio/error.h"
-#include "hmmdefs/hcompv.h"
-#include "hmmdefs/hcompv_cmv.h"
+#include "htkio/base/error.h"
+#include "hmmdefs/train/global_stats.h"
+#include "hmmdefs/train/cepstral_norm.h"
 
 using namespace ghtk;
 

@@ -1,9 +1,9 @@
 // HCopy: copy, convert, cut and join HTK parameter files; import CSV
 // glove captures into USER files.
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/parm_copy.h"
-#include "htkio/strings.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "tools/hcopy.h"
+#include "htkio/base/strings.h"
 
 using namespace ghtk;
 

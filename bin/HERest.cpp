@@ -3,13 +3,13 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/herest.h"
-#include "hmmdefs/mmf.h"
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/files.h"
-#include "htkio/label.h"
-#include "htkio/strings.h"
+#include "hmmdefs/train/embedded_trainer.h"
+#include "hmmdefs/mmf/mmf.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
+#include "htkio/labels/label.h"
+#include "htkio/base/strings.h"
 
 using namespace ghtk;
 

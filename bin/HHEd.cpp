@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <string>
 
-#include "hmmdefs/hhed.h"
-#include "hmmdefs/mmf.h"
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/files.h"
+#include "hmmdefs/edit/hmm_edit.h"
+#include "hmmdefs/mmf/mmf.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
 
 using namespace ghtk;
 

@@ -2,13 +2,13 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/files.h"
-#include "htkio/label.h"
-#include "htkio/strings.h"
-#include "lattice/dict.h"
-#include "lattice/hled.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
+#include "htkio/labels/label.h"
+#include "htkio/base/strings.h"
+#include "htkio/dict/dict.h"
+#include "transcription/editing/label_edit.h"
 
 using namespace ghtk;
 

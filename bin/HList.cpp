@@ -1,10 +1,10 @@
 // HList: list the contents of HTK parameter and waveform files.
 #include <climits>
 
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/parm_list.h"
-#include "htkio/strings.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "tools/hlist.h"
+#include "htkio/base/strings.h"
 
 using namespace ghtk;
 

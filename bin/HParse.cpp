@@ -1,9 +1,9 @@
 // HParse: compile an HTK grammar into an SLF word network.
 #include <cstdio>
 
-#include "htkio/cmdline.h"
-#include "htkio/files.h"
-#include "lattice/hparse.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/files.h"
+#include "lattice/wordnet/grammar.h"
 
 using namespace ghtk;
 

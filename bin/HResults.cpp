@@ -2,11 +2,11 @@
 // reference transcriptions, as HTK 3.4.1's HResults.
 #include <climits>
 
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/label.h"
-#include "htkio/strings.h"
-#include "lattice/hresults.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "htkio/labels/label.h"
+#include "htkio/base/strings.h"
+#include "transcription/scoring/scorer.h"
 
 using namespace ghtk;
 

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <ctime>
 
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "lattice/hsgen.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "lattice/wordnet/sentence_gen.h"
 
 using namespace ghtk;
 

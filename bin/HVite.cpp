@@ -1,11 +1,11 @@
 // HVite: Viterbi recognition with a word network, or forced alignment.
 #include <cstdio>
 
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "lattice/hvite.h"
-#include "lattice/hvite_options.h"
-#include "lattice/stream.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "tools/hvite.h"
+#include "tools/hvite_options.h"
+#include "tools/hvite_stream.h"
 
 using namespace ghtk;
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/hinit_setup.h"
-#include "htkio/cmdline.h"
-#include "htkio/error.h"
-#include "htkio/label.h"
+#include "hmmdefs/train/segment_training.h"
+#include "htkio/base/cmdline.h"
+#include "htkio/base/error.h"
+#include "htkio/labels/label.h"
 
 namespace ghtk {
 

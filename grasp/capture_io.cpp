@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "htkio/error.h"
-#include "htkio/files.h"
-#include "htkio/strings.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
+#include "htkio/base/strings.h"
 
 namespace ghtk::grasp {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "htkio/strings.h"
+#include "htkio/base/strings.h"
 
 namespace ghtk::grasp {
 

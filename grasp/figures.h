@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "grasp/hresults_text.h"
+#include "grasp/results_text.h"
 #include "grasp/segment.h"
 
 namespace ghtk::grasp {

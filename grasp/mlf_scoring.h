@@ -7,7 +7,7 @@
 
 #include "grasp/segment.h"
 #include "grasp/segmentation.h"
-#include "htkio/label.h"
+#include "htkio/labels/label.h"
 
 namespace ghtk::grasp {
 

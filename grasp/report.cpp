@@ -1,6 +1,6 @@
 #include "grasp/report.h"
 
-#include "htkio/strings.h"
+#include "htkio/base/strings.h"
 
 namespace ghtk::grasp {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "grasp/figures.h"
-#include "grasp/hresults_text.h"
+#include "grasp/results_text.h"
 #include "grasp/segmentation.h"
 
 namespace ghtk::grasp {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "htkio/label.h"
+#include "htkio/labels/label.h"
 
 namespace ghtk::grasp {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "grasp/rng.h"
-#include "htkio/error.h"
-#include "htkio/strings.h"
+#include "htkio/base/error.h"
+#include "htkio/base/strings.h"
 
 namespace ghtk::grasp {
 

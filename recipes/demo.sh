@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Short demo of the feature-file tools: a 33-dim USER file (the golden
-# corpus file if ../shared/htk-golden is present, else a CSV capture made
+# corpus file from tests/golden if present, else a CSV capture made
 # here and imported with HCopy) is converted to USER_D_A with a CRC, listed
 # with HList, and copied back to plain USER, which must equal the source.
 # Run from anywhere; everything is written to a temporary directory.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${GHTK_BIN:-$root/build/bin}
-golden=${GHTK_GOLDEN:-$root/../shared/htk-golden}
+golden=${GHTK_GOLDEN:-$root/tests/golden/grasp}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for t in HCopy HList; do

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "htkio/error.h"
+#include "htkio/base/error.h"
 
 namespace ghtk::test {
 
-// ../shared/htk-golden/<rel>
+// tests/golden/grasp/<rel>: HTK 3.4.1's outputs on the small grasp corpus
 std::string golden(const std::string& rel);
 // build/bin/<tool>
 std::string tool(const std::string& name);

@@ -1,0 +1,49 @@
+// The recursive-descent parser of HTK's HMM definition language (HModel's
+// GetHMMDef and friends), used by the loader in mmf_reader.cpp.
+#pragma once
+#include <string>
+
+#include "hmmdefs/model/hmmset.h"
+#include "hmmdefs/mmf/mmf_lexer.h"
+
+namespace ghtk {
+
+class Reporter;
+
+class MmfParser {
+ public:
+  MmfParser(HmmSet& hs, MmfSource& src, Reporter* rep) : hs_(hs), src_(src), rep_(rep) {}
+
+  // HTK LoadAllMacros: every macro and model of an MMF; models not in the
+  // set are parsed and dropped (allow_others) or an error (7030); with
+  // adopt_models they are added to the set instead.
+  void load_all_macros(int fidx, bool allow_others, bool adopt_models);
+  // The body of a single-model file: optional ~o and ~h "name", then the
+  // model (HTK LoadHMMSet's per-file part).
+  void load_model_file(HmmDef& hmm);
+
+ private:
+  void next() { tok_ = src_.get_token(); }
+  bool is_macro(char type) const { return tok_.sym == Sym::Macro && tok_.macro_type == type; }
+  void warn_change(bool equal, const char* what);
+  void get_option(int& nstate);
+  void get_options(int& nstate);
+  void freeze_options(bool in_model);
+  void get_hmm_def(HmmDef& hmm, int nstate);
+  StatePtr get_state_info();
+  void get_stream(StateInfo& si, const std::vector<short>& nmix);
+  void get_mixture(StreamElem& se);
+  MixPdfPtr get_mix_pdf();
+  VecPtr get_vector(Sym keyword, char macro_type, const char* what);
+  TriMatPtr get_covar();
+  TransPtr get_trans_mat();
+  MacroEntry& get_structure(char type);
+
+  HmmSet& hs_;
+  MmfSource& src_;
+  Reporter* rep_;
+  Token tok_;
+  int nstate_ = 0;   // <NUMSTATES> given in a ~o macro
+};
+
+}  // namespace ghtk

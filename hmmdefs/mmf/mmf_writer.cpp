@@ -1,0 +1,263 @@
+// Writing HMM definitions exactly as HTK's HModel does (PutHMMDef and
+// friends): text numbers as " %e", binary as big-endian (or natural order)
+// after ':'+symbol keywords, macros referenced by name.
+#include <cmath>
+#include <cstring>
+
+#include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/mmf/mmf_lexer.h"
+#include "htkio/base/error.h"
+#include "htkio/base/strings.h"
+
+namespace ghtk {
+
+namespace {
+
+class Writer {
+ public:
+  Writer(const HmmSet& hs, bool binary, bool natural) : hs_(hs), bin_(binary), natural_(natural) {}
+  std::string out;
+
+  void nl() {
+    if (!bin_) out += '\n';
+  }
+  void sym(Sym s) {
+    if (bin_) {
+      out += ':';
+      out += static_cast<char>(s);
+    } else {
+      out += '<';
+      out += sym_name(s);
+      out += '>';
+    }
+  }
+  void num(short v) {
+    if (!bin_) {
+      out += strf(" %d", v);
+      return;
+    }
+    uint16_t u = static_cast<uint16_t>(v);
+    char b[2] = {static_cast<char>(u >> 8), static_cast<char>(u & 0xff)};
+    if (natural_) std::swap(b[0], b[1]);
+    out.append(b, 2);
+  }
+  void num(float v) {
+    if (!bin_) {
+      out += strf(" %e", v);
+      return;
+    }
+    uint32_t u;
+    std::memcpy(&u, &v, 4);
+    char b[4] = {static_cast<char>(u >> 24), static_cast<char>(u >> 16), static_cast<char>(u >> 8),
+                 static_cast<char>(u)};
+    if (natural_) {
+      std::swap(b[0], b[3]);
+      std::swap(b[1], b[2]);
+    }
+    out.append(b, 4);
+  }
+  void floats(const float* v, int n) {
+    for (int i = 0; i < n; ++i) num(v[i]);
+    nl();
+  }
+  void macro_header(char type, const std::string& name) {
+    out += '~';
+    out += type;
+    out += ' ';
+    out += rewrite_string(name, '"');
+    nl();
+  }
+
+  void options();
+  // Each put_* writes a reference `~x "name"` for a macro, else the body;
+  // in_macro writes the macro's definition (header and body).
+  void vec(char type, Sym kw, const ParamVec& v, bool in_macro);
+  void tri(char type, Sym kw, const TriMat& m, bool in_macro);
+  void mix_pdf(const MixPdf& mp, bool in_macro);
+  void state(const StateInfo& si, bool in_macro);
+  void trans(const TransMat& t, bool in_macro);
+  void hmm(const HmmDef& h);
+
+ private:
+  bool header(char type, const std::string& macro, bool in_macro) {
+    if (!macro.empty() || in_macro) macro_header(type, macro);
+    return macro.empty() || in_macro;
+  }
+  const HmmSet& hs_;
+  bool bin_, natural_;
+};
+
+void Writer::options() {
+  const HmmOptions& o = hs_.opts;
+  if (!o.hmm_set_id.empty()) {
+    sym(Sym::HmmSetId);
+    out += " " + o.hmm_set_id + "\n";
+  }
+  sym(Sym::StreamInfo);
+  num(static_cast<short>(o.num_streams()));
+  for (int w : o.swidth) num(static_cast<short>(w));
+  nl();
+  sym(Sym::VecSize);
+  num(static_cast<short>(o.vec_size));
+  sym(static_cast<Sym>(static_cast<int>(Sym::NullD) + static_cast<int>(o.dur_kind)));
+  out += "<" + kind_to_string(o.parm_kind) + ">";
+  if (o.cov_kind != CovKind::Null) out += std::string("<") + cov_kind_name(o.cov_kind) + ">";
+  nl();
+}
+
+void Writer::vec(char type, Sym kw, const ParamVec& v, bool in_macro) {
+  if (!header(type, v.macro, in_macro)) return;
+  sym(kw);
+  num(static_cast<short>(v.size()));
+  nl();
+  floats(v.v.data(), v.size());
+}
+
+void Writer::tri(char type, Sym kw, const TriMat& m, bool in_macro) {
+  if (!header(type, m.macro, in_macro)) return;
+  sym(kw);
+  num(static_cast<short>(m.n));
+  nl();
+  for (int j = 0; j < m.n; ++j) {
+    for (int i = j; i < m.n; ++i) num(m.at(i, j));
+    nl();
+  }
+}
+
+void Writer::mix_pdf(const MixPdf& mp, bool in_macro) {
+  if (!header('m', mp.macro, in_macro)) return;
+  vec('u', Sym::Mean, *mp.mean, false);
+  switch (mp.ckind) {
+    case CovKind::Diag: vec('v', Sym::Variance, *mp.var, false); break;
+    case CovKind::Full: tri('i', Sym::InvCovar, *mp.inv, false); break;
+    case CovKind::LLT: tri('c', Sym::LltCovar, *mp.inv, false); break;
+    case CovKind::InvDiag: raise(7021, "PutMixPDF: Cannot output INVDIAGC covariance");
+    default: raise(7033, "PutMixPDF: bad ckind");
+  }
+  if (mp.gconst != static_cast<float>(LZERO)) {
+    sym(Sym::GConst);
+    num(mp.gconst);
+    nl();
+  }
+}
+
+void Writer::state(const StateInfo& si, bool in_macro) {
+  if (!header('s', si.macro, in_macro)) return;
+  int nstreams = static_cast<int>(si.streams.size());
+  bool need_nm = false;
+  for (const auto& st : si.streams) need_nm = need_nm || st.num_mix() > 1;
+  if (need_nm) {
+    sym(Sym::NumMixes);
+    for (const auto& st : si.streams) num(static_cast<short>(st.num_mix()));
+    nl();
+  }
+  if (si.weights) vec('w', Sym::SWeights, *si.weights, false);
+  for (int s = 0; s < nstreams; ++s) {
+    if (nstreams > 1) {
+      sym(Sym::Stream);
+      num(static_cast<short>(s + 1));
+      nl();
+    }
+    const StreamElem& st = si.streams[s];
+    for (int m = 0; m < st.num_mix(); ++m) {
+      const MixtureElem& me = st.mix[m];
+      if (!(me.weight > MINMIX)) continue;  // HTK drops unused components
+      if (st.num_mix() > 1) {
+        sym(Sym::Mixture);
+        num(static_cast<short>(m + 1));
+        num(me.weight);
+        nl();
+      }
+      mix_pdf(*me.pdf, false);
+    }
+  }
+  if (hs_.opts.dur_kind != DurKind::Null && si.dur) vec('d', Sym::Duration, *si.dur, false);
+}
+
+void Writer::trans(const TransMat& t, bool in_macro) {
+  if (!header('t', t.macro, in_macro)) return;
+  int n = t.n;
+  sym(Sym::TransP);
+  num(static_cast<short>(n));
+  nl();
+  // Back to probabilities, each row renormalised in float as HTK does.
+  std::vector<float> row(n);
+  for (int i = 0; i < n; ++i) {
+    if (i == n - 1) {
+      std::fill(row.begin(), row.end(), 0.0f);
+    } else {
+      float sum = 0.0f;
+      for (int j = 0; j < n; ++j) {
+        float l = t.logp[i * n + j];
+        row[j] = l < LSMALL ? 0.0f : static_cast<float>(std::exp(static_cast<double>(l)));
+        sum += row[j];
+      }
+      if (sum == 0.0f) raise(7031, strf("PutTransMat: Row %d of transition mat is all zero", i + 1));
+      if (!(sum >= 0.99f && sum <= 1.01f))
+        raise(7031, strf("PutTransMat: Row %d of transition mat sum = %f", i + 1, sum));
+      for (float& p : row) p /= sum;
+    }
+    floats(row.data(), n);
+  }
+}
+
+void Writer::hmm(const HmmDef& h) {
+  if (h.num_states == 0 || !h.trans) raise(7030, "PutHMMDef: model " + h.name + " has no definition");
+  macro_header('h', h.name);
+  sym(Sym::BeginHmm);
+  nl();
+  sym(Sym::NumStates);
+  num(static_cast<short>(h.num_states));
+  nl();
+  for (int i = 1; i + 1 < h.num_states; ++i) {
+    sym(Sym::State);
+    num(static_cast<short>(i + 1));
+    nl();
+    state(*h.states[i], false);
+  }
+  trans(*h.trans, false);
+  if (hs_.opts.dur_kind != DurKind::Null && h.dur) vec('d', Sym::Duration, *h.dur, false);
+  sym(Sym::EndHmm);
+  nl();
+}
+
+}  // namespace
+
+std::string format_mmf(const HmmSet& hs, int fidx, bool binary, const MmfConfig& cfg) {
+  Writer w(hs, binary, cfg.natural_write_order);
+  w.out += "~o\n";
+  w.options();
+  std::vector<const MacroEntry*> order = hs.table_order();
+  for (const MacroEntry* m : order) {  // atomic macros first, in table order
+    if (m->fidx != fidx) continue;
+    switch (m->type) {
+      case 'u': w.vec('u', Sym::Mean, *m->vec, true); break;
+      case 'v': w.vec('v', Sym::Variance, *m->vec, true); break;
+      case 'i': w.tri('i', Sym::InvCovar, *m->tri, true); break;
+      case 'c': w.tri('c', Sym::LltCovar, *m->tri, true); break;
+      case 'w': w.vec('w', Sym::SWeights, *m->vec, true); break;
+      case 'd': w.vec('d', Sym::Duration, *m->vec, true); break;
+      case 't': w.trans(*m->trans, true); break;
+      default: break;
+    }
+  }
+  for (const MacroEntry* m : order)
+    if (m->fidx == fidx && m->type == 'm') w.mix_pdf(*m->mix, true);
+  for (const MacroEntry* m : order)
+    if (m->fidx == fidx && m->type == 's') w.state(*m->state, true);
+  for (const MacroEntry* m : order)
+    if (m->fidx == fidx && m->type == 'h') w.hmm(*m->hmm);
+  return w.out;
+}
+
+std::string format_hmm_file(const HmmSet& hs, const HmmDef& hmm, bool binary, const MmfConfig& cfg) {
+  Writer w(hs, binary, cfg.natural_write_order);
+  if (cfg.save_glob_opts) {
+    w.out += "~o\n";
+    w.options();
+  }
+  w.hmm(hmm);
+  return w.out;
+}
+
+}  // namespace ghtk

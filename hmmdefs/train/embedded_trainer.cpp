@@ -1,0 +1,499 @@
+#include "hmmdefs/train/embedded_trainer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+
+#include "hmmdefs/model/likelihood.h"
+#include "htkio/base/files.h"
+#include "htkio/base/config.h"
+#include "htkio/base/error.h"
+#include "htkio/labels/label.h"
+#include "htkio/parm/parm.h"
+#include "htkio/parm/parmkind.h"
+#include "htkio/base/report.h"
+#include "htkio/base/strings.h"
+
+namespace ghtk {
+
+fb::UpdateFlags parse_update_flags(const std::string& letters) {
+  fb::UpdateFlags f{false, false, false, false};
+  for (char c : letters) {
+    switch (c) {
+      case 't': f.trans = true; break;
+      case 'm': f.means = true; break;
+      case 'v': f.vars = true; break;
+      case 'w': f.weights = true; break;
+      case 'a': case 's': case 'p':
+        raise(2320, strf("SetuFlags: update flag %c (adaptation) is not supported", c));
+      default: raise(2320, strf("SetuFlags: Unknown update flag %c", c));
+    }
+  }
+  return f;
+}
+
+// Which HmmSet object each flat index stands for.
+struct Trainer::Binding {
+  std::vector<HmmDef*> models;
+  std::vector<TransMat*> trans;
+  std::vector<StateInfo*> states;
+  std::vector<MixPdf*> gauss;
+  std::vector<ParamVec*> mean_vecs, var_vecs;
+  std::vector<int> var_users;  // distinct Gaussians using each variance vector
+  std::unordered_map<const HmmDef*, int> model_index;
+};
+
+namespace {
+
+template <class T>
+int intern(std::unordered_map<const T*, int>& map, std::vector<T*>& list, T* p) {
+  auto it = map.find(p);
+  if (it != map.end()) return it->second;
+  const int i = static_cast<int>(list.size());
+  map.emplace(p, i);
+  list.push_back(p);
+  return i;
+}
+
+}  // namespace
+
+Trainer::Trainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
+    : hs_(hs), opts_(options), bind_(std::make_unique<Binding>()) {
+  Binding& b = *bind_;
+  if (hs.kind == HSetKind::Tied || hs.kind == HSetKind::Discrete)
+    raise(7399, "HERest: tied-mixture and discrete HMM sets are not supported");
+  if (hs.opts.num_streams() > 1)
+    raise(7399, "HERest: multiple data streams are not supported");
+  flat_.dim = hs.opts.vec_size;
+  std::unordered_map<const TransMat*, int> tmap;
+  std::unordered_map<const StateInfo*, int> smap;
+  std::unordered_map<const MixPdf*, int> gmap;
+  std::unordered_map<const ParamVec*, int> umap, vmap;
+  std::vector<float> variances;  // per Gaussian, for the likelihood blocks
+  for (HmmDef* h : hs.physical_hmms()) {
+    fb::FlatModel fm;
+    fm.name = h->name;
+    fm.n_states = h->num_states;
+    b.model_index.emplace(h, static_cast<int>(b.models.size()));
+    b.models.push_back(h);
+    const int t = intern(tmap, b.trans, h->trans.get());
+    fm.trans = t;
+    if (t == static_cast<int>(flat_.trans.size())) {
+      const TransMat& tm = *h->trans;
+      fb::FlatTrans ft;
+      ft.n = tm.n;
+      ft.log_a.assign(tm.logp.begin(), tm.logp.end());
+      ft.index_arcs();
+      ft.min_dur = fb::min_duration(ft);
+      if (ft.min_dur < 0) {
+        rep.warning(7333, "SetMinDurs: Transition matrix with discontinuity");
+        ft.min_dur = ft.a(1, ft.n) > LSMALL ? 0 : 1;
+      }
+      flat_.trans.push_back(std::move(ft));
+    }
+    for (int i = 1; i + 1 < h->num_states; ++i) {
+      StateInfo* si = h->states[i].get();
+      const int s = intern(smap, b.states, si);
+      fm.states.push_back(s);
+      if (s < static_cast<int>(flat_.states.size())) continue;
+      fb::FlatState fs;
+      fs.first_comp = static_cast<int>(flat_.comps.size());
+      const StreamElem& se = si->streams.at(0);
+      fs.n_comp = se.num_mix();
+      flat_.max_mix = std::max(flat_.max_mix, fs.n_comp);
+      for (const MixtureElem& me : se.mix) {
+        MixPdf* mp = me.pdf.get();
+        if (mp->ckind != CovKind::Diag)
+          raise(7399, strf("HERest: model %s: only diagonal covariances are supported",
+                           h->name.c_str()));
+        const int g = intern(gmap, b.gauss, mp);
+        if (g == static_cast<int>(flat_.gconst.size())) {
+          flat_.gauss_mean.push_back(intern(umap, b.mean_vecs, mp->mean.get()));
+          const int v = intern(vmap, b.var_vecs, mp->var.get());
+          flat_.gauss_var.push_back(v);
+          if (v >= static_cast<int>(b.var_users.size())) b.var_users.push_back(0);
+          ++b.var_users[v];
+          for (float m : mp->mean->v) flat_.mean.push_back(m);
+          variances.insert(variances.end(), mp->var->v.begin(), mp->var->v.end());
+          flat_.gconst.push_back(mp->gconst);
+        }
+        fb::MixComp c;
+        c.gauss = g;
+        c.weight = me.weight;
+        // HTK keeps log weights in single precision (MixLogWeight).
+        c.log_weight = me.weight <= MINMIX ? LZERO : static_cast<float>(std::log(me.weight));
+        flat_.comps.push_back(c);
+      }
+      flat_.states.push_back(fs);
+    }
+    flat_.models.push_back(std::move(fm));
+  }
+  flat_.build_blocks(variances);
+  flat_.n_mean_vecs = static_cast<int>(b.mean_vecs.size());
+  flat_.n_var_vecs = static_cast<int>(b.var_vecs.size());
+  layout_ = AccLayout::build(flat_);
+  totals_ = AccTotals(layout_, flat_.models.size());
+  fingerprint_ = set_fingerprint(flat_, layout_);
+}
+
+Trainer::~Trainer() = default;
+
+namespace {
+
+// One thread's tools.
+struct Worker {
+  Worker(const fb::FlatSet& set, const AccLayout& layout, const HERestOptions& o, size_t n_models)
+      : fb(set, o.prune, o.update), utt(layout), totals(layout, n_models) {}
+  fb::ForwardBackward fb;
+  UttAccum utt;
+  AccTotals totals;
+};
+
+// What an utterance printed, and how it ended, kept until its turn to be
+// printed so output is in file order.
+struct Slot {
+  std::string text;
+  bool done = false;
+  bool skipped = false;
+  std::exception_ptr error;
+};
+
+// A Reporter whose output goes to a string (one utterance's lines).
+class BufferReporter {
+ public:
+  BufferReporter(std::string tool, int trace) : tool_(std::move(tool)), trace_(trace) { open(); }
+  ~BufferReporter() {
+    close();
+    std::free(buf_);
+  }
+  Reporter& rep() { return *rep_; }
+  std::string take() {
+    close();
+    std::string s(buf_ ? buf_ : "", len_);
+    std::free(buf_);
+    open();
+    return s;
+  }
+
+ private:
+  void open() {
+    buf_ = nullptr;
+    len_ = 0;
+    fp_ = open_memstream(&buf_, &len_);
+    rep_ = std::make_unique<Reporter>(tool_, fp_, trace_);
+  }
+  void close() {
+    rep_.reset();
+    if (fp_) std::fclose(fp_);
+    fp_ = nullptr;
+  }
+  std::string tool_;
+  int trace_;
+  char* buf_ = nullptr;
+  size_t len_ = 0;
+  std::FILE* fp_ = nullptr;
+  std::unique_ptr<Reporter> rep_;
+};
+
+}  // namespace
+
+int Trainer::accumulate(const std::vector<std::string>& files, const LabelStore& labels,
+                        const Config& cfg, Reporter& rep) {
+  const Binding& b = *bind_;
+  const size_t n = files.size();
+  std::vector<Slot> slots(n);
+  std::mutex mu;
+  size_t printed = 0;
+  size_t next = 0;  // guarded by take_mu
+  std::mutex take_mu;
+  std::atomic<bool> stop{false};
+  const ParmKind kind_mask = static_cast<ParmKind>(~(HASCOMPX | HASCRCC));
+
+  // Processes utterance i with worker w; returns false when it was skipped.
+  auto process = [&](Worker& w, size_t i, const Transcription& tr, Reporter& r) -> bool {
+    const std::string& file = files[i];
+    std::vector<int> seq;
+    if (!tr.alternatives.empty()) {
+      for (const Label& l : tr.alternatives.front().labels) {
+        const HmmDef* h = hs_.find_logical(l.name);
+        if (!h) raise(7321, strf("CreateInsts: Unknown label %s", l.name.c_str()));
+        seq.push_back(b.model_index.at(h));
+      }
+    }
+    if (seq.empty()) {
+      r.warning(7325, strf("LoadUtterance: No labels in file %s",
+                           labels.label_name_for(file).c_str()));
+      return false;
+    }
+    const Observations obs = read_observations(file, cfg);
+    if (obs.dim() != hs_.opts.vec_size)
+      raise(7350, strf("CheckData: Vector size in %s[%d] is incompatible with hset [%d]",
+                       file.c_str(), obs.dim(), hs_.opts.vec_size));
+    if ((obs.kind & kind_mask) != (hs_.opts.parm_kind & kind_mask))
+      raise(7350, strf("CheckData: Parameterisation in %s is incompatible with hset",
+                       file.c_str()));
+    if (!w.fb.run(seq, obs.data.data(), obs.frames(), w.utt, r, file)) return false;
+    w.totals.add(w.utt);
+    return true;
+  };
+
+  auto flush_ready = [&]() {  // with mu held
+    while (printed < n && slots[printed].done && !slots[printed].error) {
+      rep.print(slots[printed].text);
+      slots[printed].text.clear();
+      ++printed;
+    }
+    rep.flush();
+  };
+
+  auto run_worker = [&](Worker& w) {
+    BufferReporter br(rep.tool(), rep.trace());
+    for (;;) {
+      if (stop.load()) break;
+      // Utterances are taken, and their transcriptions looked up, in file
+      // order: HTK's MLF search remembers where its last hit was, so the
+      // lookups must run in the order of a sequential run.
+      size_t i;
+      Transcription tr;
+      std::exception_ptr label_error;
+      {
+        std::lock_guard<std::mutex> lock(take_mu);
+        i = next++;
+        if (i >= n) break;
+        try {
+          tr = labels.load_for(files[i]);
+        } catch (...) {
+          label_error = std::current_exception();
+        }
+      }
+      Slot s;
+      try {
+        if (br.rep().tracing(1))
+          br.rep().printf(" Processing Data: %s; Label %s\n", base_name(files[i]).c_str(),
+                          base_name(labels.label_name_for(files[i])).c_str());
+        if (label_error) std::rethrow_exception(label_error);
+        s.skipped = !process(w, i, tr, br.rep());
+      } catch (...) {
+        s.error = std::current_exception();
+        stop.store(true);
+      }
+      s.text = br.take();
+      s.done = true;
+      std::lock_guard<std::mutex> lock(mu);
+      slots[i] = std::move(s);
+      flush_ready();
+    }
+  };
+
+  const int nthreads = std::max(1, std::min<int>(opts_.threads, static_cast<int>(std::max<size_t>(n, 1))));
+  std::vector<std::unique_ptr<Worker>> workers;
+  for (int k = 0; k < nthreads; ++k)
+    workers.push_back(std::make_unique<Worker>(flat_, layout_, opts_, flat_.models.size()));
+  if (nthreads == 1) {
+    run_worker(*workers[0]);
+  } else {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < nthreads; ++k) threads.emplace_back(run_worker, std::ref(*workers[k]));
+    for (auto& t : threads) t.join();
+  }
+  // The first failing utterance in file order decides; what came before
+  // it has been printed.
+  for (size_t i = printed; i < n; ++i) {
+    if (!slots[i].done) continue;
+    if (slots[i].error) {
+      rep.print(slots[i].text);
+      rep.flush();
+      std::rethrow_exception(slots[i].error);
+    }
+  }
+  int skipped = 0;
+  for (const Slot& s : slots) skipped += s.skipped ? 1 : 0;
+  for (auto& w : workers) totals_.add(w->totals);
+  return skipped;
+}
+
+HtkAccFormat Trainer::htk_format() const {
+  HtkAccFormat f = opts_.acc_format;
+  f.means = opts_.update.means;
+  f.vars = opts_.update.vars;
+  return f;
+}
+
+void Trainer::save_accs(const std::string& path) const {
+  if (opts_.htk_acc_files)
+    write_file_atomic(path, format_htk_accs(flat_, layout_, totals_, htk_format()), 7111);
+  else
+    totals_.save(path, fingerprint_);
+}
+
+void Trainer::add_acc_file(const std::string& path) {
+  const std::string data = read_file(path, 7110, "LoadAccs");
+  if (looks_like_htk_accs(data))
+    totals_.add(parse_htk_accs(data, path, flat_, layout_, htk_format()));
+  else
+    totals_.add(AccTotals::parse(data, path, fingerprint_, layout_.size, flat_.models.size()));
+}
+
+std::string Trainer::format_stats() const {
+  std::string out;
+  for (size_t m = 0; m < flat_.models.size(); ++m) {
+    const fb::FlatModel& fm = flat_.models[m];
+    out += strf("%4d %14s %4d ", static_cast<int>(m + 1), rewrite_string(fm.name, '"').c_str(),
+                static_cast<int>(totals_.examples(m)));
+    for (int s : fm.states)
+      out += strf(" %10f", static_cast<float>(totals_.value(layout_.state_off[s])));
+    out += "\n";
+  }
+  return out;
+}
+
+void Trainer::update(Reporter& rep) {
+  const Binding& b = *bind_;
+  const fb::UpdateFlags& uf = opts_.update;
+  std::vector<char> trans_done(flat_.trans.size(), 0), state_done(flat_.states.size(), 0),
+      mean_done(flat_.n_mean_vecs, 0), var_done(flat_.n_var_vecs, 0);
+  // Variance floor: the varFloor1 macro if there is one, else -v.
+  std::vector<double> vfloor(flat_.dim, opts_.min_var);
+  if (const ParamVec* vf = hs_.var_floor(1)) {
+    if (vf->size() != flat_.dim)
+      raise(7023, strf("SetVFloor: Macro varFloor1 has vector size %d, should be %d", vf->size(),
+                       flat_.dim));
+    for (int k = 0; k < flat_.dim; ++k) vfloor[k] = vf->v[k];
+  }
+  int n_floor = 0, n_floor_mix = 0;
+  const int dim = flat_.dim;
+  for (size_t mi = 0; mi < flat_.models.size(); ++mi) {
+    const int px = static_cast<int>(mi + 1);
+    const fb::FlatModel& fm = flat_.models[mi];
+    HmmDef& h = *b.models[mi];
+    const int64_t n = totals_.examples(mi);
+    if (n < opts_.min_examples)
+      rep.warning(2331, strf("UpdateModels: %s[%d] copied: only %d egs\n", fm.name.c_str(), px,
+                             static_cast<int>(n)));
+    if (!(n >= opts_.min_examples && n > 0)) continue;
+    // Transitions.
+    if (uf.trans && !trans_done[fm.trans]) {
+      trans_done[fm.trans] = 1;
+      const int N = flat_.trans[fm.trans].n;
+      const size_t off = layout_.trans_off[fm.trans];
+      TransMat& tm = *b.trans[fm.trans];
+      for (int i = 1; i < N; ++i) {
+        const double occi = totals_.value(off + i - 1);
+        if (occi > 0.0) {
+          for (int j = 2; j <= N; ++j) {
+            const double x = totals_.value(off + N + (i - 1) * N + (j - 1)) / occi;
+            tm.set_prob(i - 1, j - 1, x);
+          }
+        } else {
+          rep.warning(2326, strf("UpdateTrans: Model %d[%s]: no transitions out of state %d", px,
+                                 fm.name.c_str(), i));
+        }
+      }
+    }
+    // Mixture weights.
+    if (flat_.max_mix > 1 && uf.weights) {
+      for (size_t si = 0; si < fm.states.size(); ++si) {
+        const int s = fm.states[si];
+        if (state_done[s]) continue;
+        state_done[s] = 1;
+        const size_t off = layout_.state_off[s];
+        const double occi = totals_.value(off);
+        StreamElem& se = b.states[s]->streams[0];
+        if (!(occi > 0)) {
+          rep.warning(2330, strf("UpdateWeights: Model %d[%s]: no use of mixtures in %d.%d", px,
+                                 fm.name.c_str(), static_cast<int>(si + 2), 1));
+          continue;
+        }
+        for (int m = 0; m < se.num_mix(); ++m) {
+          double x = totals_.value(off + 1 + m) / occi;
+          if (x > 1.0) {
+            if (x > 1.001)
+              raise(2393, strf("UpdateWeights: Model %d[%s]: mix too big in %d.%d.%d %5.5f", px,
+                               fm.name.c_str(), static_cast<int>(si + 2), 1, m + 1, x));
+            x = 1.0;
+          }
+          se.mix[m].weight = static_cast<float>(x > MINMIX ? x : 0.0);
+        }
+        if (opts_.mix_weight_floor > 0.0) {
+          // HTK's FloorMixes, in single precision as HTK.
+          const float floor = static_cast<float>(opts_.mix_weight_floor);
+          float sum = 0, fsum = 0;
+          for (auto& me : se.mix) {
+            if (me.weight > floor) sum += me.weight;
+            else fsum += floor, me.weight = floor;
+          }
+          if (fsum > 1.0f) raise(2327, "FloorMixes: Floor sum too large");
+          if (fsum != 0.0f) {
+            if (sum == 0.0f) raise(2328, "FloorMixes: No mixture weights above floor");
+            const float scale = (1.0f - fsum) / sum;
+            for (auto& me : se.mix)
+              if (me.weight > floor) me.weight *= scale;
+          }
+        }
+      }
+    }
+    // Variances, then means (HTK's order: the variance update uses the
+    // mean statistics before the mean moves).
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool vars = pass == 0;
+      if (vars ? !uf.vars : !uf.means) continue;
+      for (size_t si = 0; si < fm.states.size(); ++si) {
+        const fb::FlatState& st = flat_.states[fm.states[si]];
+        StreamElem& se = b.states[fm.states[si]]->streams[0];
+        for (int m = 0; m < st.n_comp; ++m) {
+          if (!(se.mix[m].weight > MINMIX)) continue;
+          const int g = flat_.comps[st.first_comp + m].gauss;
+          const int u = flat_.gauss_mean[g], v = flat_.gauss_var[g];
+          const size_t uo = layout_.mean_off[u], vo = layout_.var_off[v];
+          if (vars) {
+            if (var_done[v]) continue;
+            var_done[v] = 1;
+            const double occ = totals_.value(vo);
+            if (!(occ > 0.0)) {
+              rep.warning(2330, strf("UpdateVars: Model %d[%s]: no use of variance %d.%d.%d", px,
+                                     fm.name.c_str(), static_cast<int>(si + 2), 1, m + 1));
+              continue;
+            }
+            const double mocc = totals_.value(uo);
+            const bool shared = b.var_users[v] > 1 || !uf.means || mean_done[u] || mocc <= 0.0;
+            bool floored = false;
+            ParamVec& var = *b.var_vecs[v];
+            for (int k = 0; k < dim; ++k) {
+              const double md = shared ? 0.0 : totals_.value(uo + 1 + k) / mocc;
+              double x = totals_.value(vo + 1 + k) / occ - md * md;
+              if (x < vfloor[k]) x = vfloor[k], ++n_floor, floored = true;
+              var.v[k] = static_cast<float>(x);
+            }
+            if (floored) ++n_floor_mix;
+          } else {
+            if (mean_done[u]) continue;
+            mean_done[u] = 1;
+            const double occ = totals_.value(uo);
+            if (!(occ > 0.0)) {
+              rep.warning(2330, strf("UpdateMeans: Model %d[%s]: no use of mean %d.%d.%d", px,
+                                     fm.name.c_str(), static_cast<int>(si + 2), 1, m + 1));
+              continue;
+            }
+            ParamVec& mean = *b.mean_vecs[u];
+            for (int k = 0; k < dim; ++k)
+              mean.v[k] = static_cast<float>(mean.v[k] + totals_.value(uo + 1 + k) / occ);
+          }
+        }
+      }
+    }
+    if (uf.means || uf.vars)
+      for (int i = 1; i + 1 < h.num_states; ++i)
+        for (auto& me : h.states[i]->streams[0].mix) fix_gconst(*me.pdf);
+  }
+  if (rep.tracing(1) && n_floor > 0)
+    rep.printf("Total %d floored variance elements in %d different mixes\n", n_floor,
+               n_floor_mix);
+}
+
+}  // namespace ghtk

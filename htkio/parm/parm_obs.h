@@ -1,0 +1,35 @@
+// Observations split into streams, as HParm's SetStreamWidths,
+// ExtractObservation, ExplainObservation and PrintObservation do (HList -n,
+// -o and its listing use them).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "htkio/parm/parmkind.h"
+
+namespace ghtk {
+
+struct StreamLayout {
+  ParmKind kind = 0;
+  std::vector<int> widths;  // one per stream
+  bool energy_separate = false;  // energy terms form the last stream (HTK's eSep)
+  bool discrete = false;         // DISCRETE: one VQ index per stream
+};
+
+// The standard split of vectors of `vec_size` components (after _N) into
+// n_streams. Throws HtkError 6372 when the kind cannot be split so.
+StreamLayout stream_widths(ParmKind kind, int vec_size, int n_streams);
+
+// Splits one row of the converted table (still holding any _N energy) into
+// per-stream vectors; out must have one vector per stream (resized here).
+void extract_observation(const float* row, const StreamLayout& L,
+                         std::vector<std::vector<float>>& out);
+
+// HList -o: the names of the components, items_per_line per line.
+std::string explain_observation(const StreamLayout& L, int items_per_line);
+// One observation as HList prints it ("%8.3f" values, "N:" or "N.s:"
+// prefixes padded to 6). For DISCRETE, vq holds the indices.
+std::string print_observation(long index, const StreamLayout& L,
+                              const std::vector<std::vector<float>>& v, int items_per_line);
+
+}  // namespace ghtk

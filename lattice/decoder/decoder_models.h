@@ -1,0 +1,97 @@
+// The models as the decoder uses them: per physical HMM its transition
+// logs, the predecessor range of each state (HTK's seIndex) and the dense
+// indexes of its emitting states, plus the Gaussians that give each
+// state's log-likelihood.
+//
+// For single-stream diagonal-covariance sets the Gaussians are evaluated
+// exactly as HTK 3.4.1 does (GaussBlocks: single precision, inverse
+// variances, the dimensions summed in order, many Gaussians per vector
+// instruction), so scores and pruning decisions agree with HTK bit for
+// bit. Other sets fall back to hmmdefs' CompiledHmmSet.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "hmmdefs/model/gauss_blocks.h"
+#include "hmmdefs/model/hmmset.h"
+#include "hmmdefs/model/likelihood.h"
+
+namespace ghtk {
+
+struct DecoderHmm {
+  std::string name;          // physical name (HTK prints it in alignments)
+  int n = 0;                 // states, entry and exit included
+  bool tee = false;          // entry->exit transition present
+  bool forward_only = false; // no emitting state has a predecessor after it
+  // Into DecoderModels' arena, so that the models the decoder steps lie
+  // side by side in memory:
+  const float* trans = nullptr;  // n*n logs, HTK state i+1 -> j+1 at i*n+j (0-based)
+  const int* state = nullptr;    // dense state index of emitting state j (1..n-2)
+  const int* lo = nullptr;       // for state j (1..n-1): predecessors lo[j]..hi[j]
+  const int* hi = nullptr;
+  float t(int i, int j) const { return trans[i * n + j]; }
+};
+
+// Per-decoder scratch for the once-per-frame likelihood cache.
+struct LikelihoodCache {
+  std::vector<float> state, group;   // values (group: by Gaussian, in blocks)
+  std::vector<int> state_stamp, group_stamp;  // frame of each value (group: per block)
+  void reset() {
+    std::fill(state_stamp.begin(), state_stamp.end(), -1);
+    std::fill(group_stamp.begin(), group_stamp.end(), -1);
+  }
+};
+
+class DecoderModels {
+ public:
+  static constexpr int kBlock = 4;   // Gaussian blocks evaluated together
+
+  // hs must be loaded (indexes set).
+  explicit DecoderModels(const HmmSet& hs);
+
+  int vec_size() const { return compiled_.vec_size(); }
+  ParmKind parm_kind() const { return parm_kind_; }
+  int num_states() const { return compiled_.num_states(); }
+  const DecoderHmm& hmm(int i) const { return hmms_[i]; }
+  int num_hmms() const { return static_cast<int>(hmms_.size()); }
+  // Logical name -> index of its physical model, -1 if unknown.
+  int find(const std::string& logical) const;
+  bool exact() const { return exact_; }
+
+  LikelihoodCache make_cache() const;
+  // log b_j(x) of dense state j for frame number `stamp`, computed once
+  // per frame per state (and per Gaussian group).
+  float state_log_prob(int j, const float* x, int stamp, LikelihoodCache& c) const {
+    if (c.state_stamp[j] != stamp) {
+      c.state[j] = exact_ ? exact_state(j, x, stamp, c)
+                          : static_cast<float>(compiled_.state_log_prob(j, x));
+      c.state_stamp[j] = stamp;
+    }
+    return c.state[j];
+  }
+
+ private:
+  struct Comp {
+    int gauss;
+    float log_weight;
+  };
+  float exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const;
+  bool build_exact(const HmmSet& hs);
+
+  CompiledHmmSet compiled_;
+  std::vector<DecoderHmm> hmms_;
+  std::vector<uint32_t> arena_;  // lo, hi, state (int) and trans (float) of each model
+  std::unordered_map<std::string, int> logical_;
+  ParmKind parm_kind_ = 0;
+
+  bool exact_ = false;
+  GaussBlocks gauss_;               // Gaussian m (1-based) is number m-1
+  std::vector<int> first_comp_;             // per state (size num_states+2)
+  std::vector<Comp> comps_;
+};
+
+}  // namespace ghtk

@@ -1,0 +1,117 @@
+// HSGen against HTK 3.4.1: the same sentences and statistics for the same
+// seed (HTK seeds with the clock modulo 257; the outputs below are HTK's
+// for seeds 83 and 94), and every sentence accepted by its network.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "htkio/base/files.h"
+#include "lattice/wordnet/grammar.h"
+#include "lattice/wordnet/sentence_gen.h"
+#include "lattice/wordnet/net_queries.h"
+#include "tests/support/testing.h"
+
+using namespace ghtk;
+using ghtk::test::golden;
+
+namespace {
+
+TEST(Rand48, MatchesPosixDrand48) {
+  Rand48 r(83);
+  srand48(83);
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(r.next(), drand48());
+}
+
+TEST(HSGen, UniformChoicesAsHTK) {
+  HSGenOptions o;
+  o.count = 4;
+  o.stats = true;
+  o.line_numbers = true;
+  o.seed = 83;
+  auto res = generate_sentences(read_slf(golden("htk/grasp.slf")), Dictionary::load(golden("htk/dict")), o);
+  EXPECT_EQ(res.output, R"TXT(1. SIL TVI REL SIL Lat GARB REL GARB SIL PoH GARB REL GARB SIL PMF GARB REL GARB SIL GARB PoS GARB REL SIL CMF GARB REL SIL PoS REL SIL PoS GARB REL GARB SIL PoD GARB REL GARB SIL Add REL GARB SIL CMF REL GARB SIL Tpd REL GARB SIL PoE REL GARB SIL Add GARB REL GARB SIL PoD REL SIL Lat REL GARB SIL PoD GARB REL GARB SIL Lat GARB REL SIL Lat GARB REL GARB SIL PoE GARB REL GARB SIL GARB PoS GARB REL SIL PoI GARB REL SIL PoI REL SIL PoS GARB REL GARB SIL PoE GARB REL GARB SIL PoS GARB REL GARB SIL 
+2. SIL PoE REL GARB SIL GARB Lat GARB REL GARB SIL Tip GARB REL GARB SIL PoD GARB REL GARB SIL PoI REL SIL PoD GARB REL GARB SIL PoD REL GARB SIL PoS GARB REL SIL TVII GARB REL SIL TVI REL SIL Add REL GARB SIL TVI GARB REL SIL TVII REL GARB SIL Add GARB REL GARB SIL PoH GARB REL SIL 
+3. SIL PMF REL GARB SIL TVII REL SIL GARB Tip GARB REL SIL PoD REL GARB SIL 
+4. SIL PMF GARB REL SIL PoI REL GARB SIL TVII GARB REL GARB SIL Add GARB REL GARB SIL PoS REL SIL Tip REL GARB SIL Lat REL GARB SIL PE GARB REL GARB SIL CMF GARB REL GARB SIL Add GARB REL GARB SIL Tip REL SIL PoS GARB REL SIL PoD REL SIL PoS REL GARB SIL 
+Number of Nodes = 23 [3 null], Vocab Size = 17
+Entropy = 1.503348,  Perplexity = 2.834998
+4 Sentences: average len = 64.0, min=17, max=115
+)TXT");
+}
+
+TEST(HSGen, LmWeightedChoicesAndOutSymsAsHTK) {
+  SlfWriteOptions w;
+  w.lm = true;
+  Lattice lat = parse_slf(
+      format_slf(compile_grammar_file(golden("formats/hparse/repeat.gram")).lattice, w), "rl.slf");
+  Dictionary d = Dictionary::parse("GARB GARB\nREL REL\nSIL SIL\nTip\nTpd [T]\n", "r.dict");
+  HSGenOptions o;
+  o.count = 6;
+  o.stats = true;
+  o.seed = 94;
+  EXPECT_EQ(generate_sentences(lat, d, o).output, R"TXT(SIL T REL GARB SIL 
+Tip REL Tip REL T REL SIL 
+SIL SIL Tip REL SIL 
+Tip REL SIL 
+T REL Tip REL T REL SIL 
+SIL Tip REL Tip REL GARB SIL 
+Number of Nodes = 10 [4 null], Vocab Size = 5
+Entropy = 1.174099,  Perplexity = 2.256519
+6 Sentences: average len = 5.7, min=3, max=7
+)TXT");
+}
+
+TEST(HSGen, SentencesAreAcceptedByTheNetwork) {
+  for (const char* g : {"htk/grasp", "formats/hparse/nested", "formats/hparse/repeat",
+                        "formats/hparse/alt_opt"}) {
+    Lattice lat = read_slf(golden(std::string(g) + ".slf"));
+    Dictionary d;
+    for (const auto& w : network_words(lat)) d.add(Pronunciation{w, "", false, 1.0, {w}});
+    HSGenOptions o;
+    o.count = 200;
+    o.quiet = true;
+    o.keep_sentences = true;
+    o.seed = 7;
+    auto res = generate_sentences(lat, d, o);
+    ASSERT_EQ(res.sentences.size(), 200u);
+    EXPECT_TRUE(res.output.empty());
+    for (const auto& s : res.sentences) ASSERT_TRUE(accepts(lat, s)) << g;
+  }
+}
+
+TEST(HSGen, WordMissingFromDictionary) {
+  Dictionary d = Dictionary::parse("SIL SIL\n", "d");
+  try {
+    generate_sentences(read_slf(golden("htk/grasp.slf")), d, {});
+    FAIL();
+  } catch (const HtkError& e) {
+    EXPECT_EQ(e.code(), 8251);
+    EXPECT_NE(std::string(e.what()).find("not in dict"), std::string::npos);
+  }
+}
+
+TEST(HSGenTool, SeededRunAndErrors) {
+  auto r = ghtk::test::run(ghtk::test::tool("HSGen") + " -r 83 -n 4 -s -l " +
+                           golden("htk/grasp.slf") + " " + golden("htk/dict"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, R"TXT(1. SIL TVI REL SIL Lat GARB REL GARB SIL PoH GARB REL GARB SIL PMF GARB REL GARB SIL GARB PoS GARB REL SIL CMF GARB REL SIL PoS REL SIL PoS GARB REL GARB SIL PoD GARB REL GARB SIL Add REL GARB SIL CMF REL GARB SIL Tpd REL GARB SIL PoE REL GARB SIL Add GARB REL GARB SIL PoD REL SIL Lat REL GARB SIL PoD GARB REL GARB SIL Lat GARB REL SIL Lat GARB REL GARB SIL PoE GARB REL GARB SIL GARB PoS GARB REL SIL PoI GARB REL SIL PoI REL SIL PoS GARB REL GARB SIL PoE GARB REL GARB SIL PoS GARB REL GARB SIL 
+2. SIL PoE REL GARB SIL GARB Lat GARB REL GARB SIL Tip GARB REL GARB SIL PoD GARB REL GARB SIL PoI REL SIL PoD GARB REL GARB SIL PoD REL GARB SIL PoS GARB REL SIL TVII GARB REL SIL TVI REL SIL Add REL GARB SIL TVI GARB REL SIL TVII REL GARB SIL Add GARB REL GARB SIL PoH GARB REL SIL 
+3. SIL PMF REL GARB SIL TVII REL SIL GARB Tip GARB REL SIL PoD REL GARB SIL 
+4. SIL PMF GARB REL SIL PoI REL GARB SIL TVII GARB REL GARB SIL Add GARB REL GARB SIL PoS REL SIL Tip REL GARB SIL Lat REL GARB SIL PE GARB REL GARB SIL CMF GARB REL GARB SIL Add GARB REL GARB SIL Tip REL SIL PoS GARB REL SIL PoD REL SIL PoS REL GARB SIL 
+Number of Nodes = 23 [3 null], Vocab Size = 17
+Entropy = 1.503348,  Perplexity = 2.834998
+4 Sentences: average len = 64.0, min=17, max=115
+)TXT");
+  ghtk::test::TempDir tmp;
+  ghtk::test::spit(tmp / "d", "SIL SIL\n");
+  r = ghtk::test::run(ghtk::test::tool("HSGen") + " " + golden("htk/grasp.slf") + " " + tmp / "d");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("not in dict"), std::string::npos) << r.err;
+  r = ghtk::test::run(ghtk::test::tool("HSGen") + " -n 0 " + golden("htk/grasp.slf") + " " + tmp / "d");
+  EXPECT_NE(r.status, 0);
+  r = ghtk::test::run(ghtk::test::tool("HSGen") + " " + tmp / "none.slf " + tmp / "d");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("none.slf"), std::string::npos) << r.err;
+}
+
+}  // namespace

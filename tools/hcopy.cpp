@@ -1,0 +1,279 @@
+#include "tools/hcopy.h"
+
+#include "htkio/base/error.h"
+#include "htkio/parm/extname.h"
+#include "htkio/base/strings.h"
+
+namespace ghtk {
+namespace {
+
+// HCopy's ClampStEn: fixes start/end against the data length.
+void clamp_times(double length, double& st, double& en, double margin) {
+  st -= margin;
+  if (st < 0) st = 0;
+  if (en > 0.0) {
+    en += margin;
+  } else if (en < 0.0) {
+    en = length + en + margin;
+    if (en >= length) en = length;
+    if (en < st) en = st;
+    if (st > en) st = en;
+  } else {
+    en = length - margin;
+  }
+  if (en >= length) en = length;
+  if (en < st) en = st;
+  if (st > en) st = en;
+}
+
+Observations rows_of(const Observations& obs, long first, long n) {
+  Observations o;
+  o.kind = obs.kind;
+  o.sample_period = obs.sample_period;
+  o.data = obs.data.middleRows(first, n);
+  return o;
+}
+
+// HCopy's ChopLabs: drops labels outside [start, end] (one sample of slack)
+// and makes the rest relative to start.
+void chop_labels(Transcription& t, double start, double end, double period) {
+  for (auto& list : t.alternatives) {
+    std::vector<Label> kept;
+    for (auto& l : list.labels) {
+      if (double(l.start) < start - period || (end > 0.0 && double(l.end) > end + period)) continue;
+      l.start = static_cast<int64_t>(double(l.start) - start);
+      l.end = static_cast<int64_t>(double(l.end) - start);
+      kept.push_back(l);
+    }
+    list.labels = std::move(kept);
+  }
+}
+
+bool has_level(const Label& l, int aux) {
+  return aux == 0 || (size_t(aux) <= l.aux_names.size() && !l.aux_names[aux - 1].empty());
+}
+
+// HTK's AuxLabEndTime: a level-aux label spans up to the next label that
+// has a name at that level.
+int64_t level_end(const std::vector<Label>& ls, size_t i, int aux) {
+  size_t p = i;
+  while (aux != 0 && p + 1 < ls.size() && !has_level(ls[p + 1], aux)) ++p;
+  return ls[p].end;
+}
+
+void check_level(const LabelList& ll, int aux, const char* fn) {
+  if (aux > int(ll.max_aux()))
+    raise(6570, strf("%s: aux idx %d > max[%zu]", fn, aux, ll.max_aux()));
+}
+
+}  // namespace
+
+Observations chop_observations(const Observations& obs, double& start, double& end,
+                               double margin, const std::string& name) {
+  const bool wave = base_kind(obs.kind) == WAVEFORM;
+  const double period = double(obs.sample_period);
+  const double length = obs.frames() * period;
+  // ChopWave tests the start before clamping, ChopParm after.
+  if (wave && start >= length)
+    raise(1030, strf("ChopWave: Source too short to get data from %.0f (%s)", start, name.c_str()));
+  clamp_times(length, start, end, margin);
+  if (!wave && start >= length)
+    raise(1030,
+          strf("ChopParm: Src file too short to get data from %.0f (%s)", start, name.c_str()));
+  long st = static_cast<long>(start / period), en = static_cast<long>(end / period);
+  if (en - st <= 0)
+    raise(1030, strf("%s: Truncation options result in zero-length file (%s)",
+                     wave ? "ChopWave" : "ChopParm", name.c_str()));
+  return rows_of(obs, st, en - st);
+}
+
+Copier::Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep)
+    : opt_(opt), cfg_(cfg), rep_(rep) {
+  if (!opt_.source_format.empty()) cfg_.set("HPARM", "SOURCEFORMAT", opt_.source_format);
+  if (auto s = cfg_.get_string("HCOPY", "TARGETKIND")) {
+    tgt_kind_ = kind_from_string(*s);
+    if (has(tgt_kind_, HASNULLE))
+      raise(1019, "SetConfParms: incompatible TARGETKIND=" + *s + " for coding");
+  }
+  if (tgt_kind_ == ANON)
+    if (auto s = cfg_.get_string("HCOPY", "SOURCEKIND")) tgt_kind_ = kind_from_string(*s);
+  if (opt_.times_set && (opt_.label_start > 0 || !opt_.label_name.empty()))
+    raise(1019, "FixOptions: Specify -s/-e or -x but not both");
+  if (opt_.label_start > 0 && !opt_.label_name.empty())
+    raise(1019, "FixOptions: Specify label index or name but not both");
+  if (opt_.labels) {
+    label_opts_ = label_options_from(cfg_);
+    if (!opt_.out_label_format.empty())
+      label_opts_.target_format = label_format_from_string(opt_.out_label_format);
+    store_ = std::make_unique<LabelStore>();
+    store_->set_options(label_opts_);
+    for (const auto& m : opt_.mlfs) store_->add_mlf(m);
+    if (!opt_.label_dir.empty()) store_->set_label_dir(opt_.label_dir);
+    store_->set_label_ext(opt_.label_ext);
+    if (!opt_.label_format.empty()) store_->set_format(opt_.label_format);
+    if (!opt_.out_mlf.empty()) mlf_ = std::make_unique<MlfWriter>(opt_.out_mlf, label_opts_);
+  }
+}
+
+Copier::~Copier() = default;
+
+void Copier::load_labels(const std::string& src) {
+  cur_ = store_->load_for(src);
+  if (!opt_.chop || opt_.times_set) return;
+  // SetLabSeg: the segment comes from the labels.
+  if (cur_.alternatives.empty()) raise(6570, "SetLabSeg: no labels for " + src);
+  if (cur_.alternatives.size() > 1)
+    rep_.warning(1031, strf("SetLabSeg: label lists 2 to %zu will be ignored",
+                            cur_.alternatives.size()));
+  const LabelList& ll = cur_.alternatives[0];
+  const auto& ls = ll.labels;
+  const int aux = opt_.aux;
+  if (aux > 0) check_level(ll, aux, opt_.label_name.empty() ? "GetAuxLabN" : "GetAuxCase");
+  if (!opt_.label_name.empty()) {
+    int k = 0;
+    for (size_t i = 0; i < ls.size(); ++i) {
+      const std::string& nm = aux == 0 ? ls[i].name
+                              : size_t(aux) <= ls[i].aux_names.size() ? ls[i].aux_names[aux - 1]
+                                                                       : std::string();
+      if (nm == opt_.label_name && ++k == opt_.label_rep) {
+        opt_.start = double(ls[i].start);
+        opt_.end = double(level_end(ls, i, aux));
+        return;
+      }
+    }
+    raise(6571, strf("%s: %d case of %s nonexistent", aux ? "GetAuxCase" : "GetCase",
+                     opt_.label_rep, opt_.label_name.c_str()));
+  }
+  std::vector<size_t> idx;  // labels present at the level
+  for (size_t i = 0; i < ls.size(); ++i)
+    if (has_level(ls[i], aux)) idx.push_back(i);
+  const int nlabs = static_cast<int>(idx.size());
+  int st = opt_.label_start < 0 ? nlabs + 1 + opt_.label_start : opt_.label_start;
+  int en = opt_.label_end < 0 ? nlabs + 1 + opt_.label_end : opt_.label_end;
+  if (st < 0 || st > nlabs)
+    raise(1030, strf("FixLabIdxs: label start index [%d] out of range", st));
+  if (en < st || st > nlabs)
+    raise(1030, strf("FixLabIdxs: label end index  [%d] out of range", en));
+  auto nth = [&](int n) {
+    if (n < 1 || n > nlabs)
+      raise(6571, aux ? strf("GetAuxLabN: %d'th aux[%d] label nonexistent", n, aux)
+                      : strf("GetLabN: %d'th label nonexistent", n));
+    return idx[n - 1];
+  };
+  opt_.start = double(ls[nth(st)].start);
+  opt_.end = double(level_end(ls, nth(en), aux));
+}
+
+void Copier::open_source(const std::string& src, bool first) {
+  // Labels and traces use the logical part of an extended name, as HTK.
+  if (opt_.labels) load_labels(parse_extname(src).logical);
+  if (first && tgt_kind_ == ANON && opt_.source_format.empty())
+    check_parm_header(src, cfg_, 1011, 1013);  // HCopy's IsWave
+  ParmSource in = read_parm_source(src, cfg_);
+  const bool file_wave = base_kind(in.file_kind) == WAVEFORM;
+  const bool wave = first ? (tgt_kind_ == WAVEFORM || (tgt_kind_ == ANON && file_wave))
+                          : tgt_kind_ == WAVEFORM;
+  Observations obs;
+  if (wave) {
+    if (!file_wave)
+      raise(6251, "OpenWaveInput: sample kind of " + in.name + " is not WAVEFORM");
+    obs = std::move(in.obs);
+  } else {
+    obs = convert_observations(in.obs, target_kind(in.file_kind, cfg_), cfg_, in.name);
+  }
+  if (!first) {
+    if (obs.sample_period != out_.sample_period)
+      raise(1032, strf("%s: Input file %s has inconsistent sample rate",
+                       wave ? "AppendWave" : "AppendParm", src.c_str()));
+    if (base_kind(obs.kind) != base_kind(out_.kind) || obs.dim() != out_.dim())
+      raise(1032, "AppendParm: Input file " + src + " has inconsistent tgt format");
+  }
+  if (opt_.chop) {
+    double st = opt_.start, en = opt_.end;
+    obs = chop_observations(obs, st, en, opt_.margin, in.name);
+    if (opt_.labels) chop_labels(cur_, st, en, double(obs.sample_period));
+  }
+  if (opt_.trace & 2) {  // HCopy's T_KINDS trace
+    const char* fmt = opt_.source_format.empty() ? "HTK" : opt_.source_format.c_str();
+    if (first)
+      rep_.printf("Source file format: %s [%s]\nTarget file format: HTK [%s]\n"
+                  "Source rate: %.0f Target rate: %.0f \n",
+                  fmt, kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str(),
+                  double(in.header.sample_period), double(obs.sample_period));
+    else
+      rep_.printf("Appending file %s format: %s [%s]->[%s]\n", src.c_str(), fmt,
+                  kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str());
+  }
+  const double len = obs.frames() * double(obs.sample_period);
+  if (first) {
+    out_ = std::move(obs);
+    if (tgt_kind_ == ANON || !wave) tgt_kind_ = out_.kind;
+  } else {
+    FrameMatrix joined(out_.frames() + obs.frames(), out_.dim());
+    joined << out_.data, obs.data;
+    out_.data = std::move(joined);
+  }
+  if (opt_.labels) {
+    if (!have_trans_) {
+      trans_ = cur_;
+      have_trans_ = true;
+    } else {
+      if (cur_.alternatives.size() > trans_.alternatives.size())
+        raise(1031, "AppendLabs: lablist has no target to append to");
+      for (size_t a = 0; a < cur_.alternatives.size(); ++a)
+        for (Label l : cur_.alternatives[a].labels) {
+          l.start = static_cast<int64_t>(double(l.start) + offset_);
+          l.end = static_cast<int64_t>(double(l.end) + offset_);
+          trans_.alternatives[a].labels.push_back(l);
+        }
+    }
+    offset_ += len;
+  }
+}
+
+void Copier::copy(const std::vector<std::string>& sources, const std::string& target) {
+  offset_ = 0.0;
+  have_trans_ = false;
+  trans_ = Transcription();
+  for (size_t i = 0; i < sources.size(); ++i) open_source(sources[i], i == 0);
+  write_observations(target, out_, cfg_);
+  if (opt_.trace & 1) {
+    // HCopy's trace: the words of the group, wrapped after trace_width.
+    std::vector<std::string> words;
+    for (size_t i = 0; i < sources.size(); ++i) {
+      if (i) words.push_back("+");
+      words.push_back(parse_extname(sources[i]).logical);
+    }
+    words.push_back("->");
+    words.push_back(target);
+    std::string line;
+    int len = 0;
+    for (size_t i = 0; i < words.size(); ++i) {
+      line += words[i] + " ";
+      len += static_cast<int>(words[i].size()) + 1;
+      if (len > opt_.trace_width && i + 1 < words.size()) {
+        line += "\n    ";
+        len = 0;
+      }
+    }
+    if (len > 0) line += "\n";
+    rep_.print(line);
+  }
+  if (have_trans_) {
+    std::string dir = opt_.out_label_dir.empty() ? dir_of(target) : opt_.out_label_dir;
+    std::string lab = join_path(dir, strip_extension(base_name(target)));
+    if (!opt_.label_ext.empty()) lab += "." + opt_.label_ext;
+    if (trans_.alternatives.empty() || trans_.alternatives[0].labels.empty())
+      rep_.warning(1031, "SaveLabs: No labels in transcription " + lab);
+    if (mlf_)
+      mlf_->add(lab, trans_);
+    else
+      write_label_file(lab, trans_, label_opts_);
+  }
+}
+
+void Copier::finish() {
+  if (mlf_) mlf_->commit();
+}
+
+}  // namespace ghtk

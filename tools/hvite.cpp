@@ -1,0 +1,379 @@
+#include "tools/hvite.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "hmmdefs/mmf/mmf.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
+#include "htkio/parm/parm.h"
+#include "htkio/base/strings.h"
+#include "lattice/decoder/decode_labels.h"
+#include "htkio/slf/slf.h"
+
+namespace ghtk {
+
+namespace {
+constexpr int T_TOP = 1;
+
+ParmKind plain_kind(ParmKind k) { return k & ~(HASCRCC | HASCOMPX); }
+
+// HTK's warnings about the network it built, in its order.
+std::vector<std::pair<int, std::string>> network_warnings(const Network& net) {
+  std::vector<std::pair<int, std::string>> w;
+  if (net.duplicate_prons > 0)
+    w.push_back({8221, strf("InitPronHolders: Total of %d duplicate pronunciations removed",
+                            net.duplicate_prons)});
+  for (const auto& [pron, word] : net.tee_words)
+    w.push_back({8232, strf("ExpandWordNet: Pronunciation %d of %s is 'tee' word", pron,
+                            word.c_str())});
+  return w;
+}
+
+uint64_t next_serial() {
+  static std::atomic<uint64_t> n{0};
+  return ++n;
+}
+}  // namespace
+
+std::string make_output_name(const std::string& file, const std::string& dir,
+                             const std::string& ext) {
+  std::string base = strip_extension(base_name(file));
+  std::string name = ext.empty() ? base : base + "." + ext;
+  return dir.empty() ? dir_of(file) + name : join_path(dir, name);
+}
+
+struct HVite::Impl {
+  uint64_t serial = next_serial();
+  HmmSet hs;
+  std::unique_ptr<DecoderModels> models;
+  Dictionary dict;
+  std::unique_ptr<Network> net;
+  NetworkOptions net_opts;
+  LabelStore labels;
+  LabelOptions out_labels;
+};
+
+HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
+    : opt_(opt), cfg_(cfg), rep_(rep), impl_(std::make_unique<Impl>()) {
+  Impl& im = *impl_;
+  const MmfConfig mcfg = MmfConfig::from(cfg);
+  im.hs.allow_tee = true;  // HVite keeps tee (entry->exit) transitions
+  for (const auto& f : opt.mmfs) add_mmf(im.hs, f);
+  make_hmm_set(im.hs, opt.hmm_list);
+  load_hmm_set(im.hs, opt.hmm_dir, opt.hmm_ext, mcfg, &rep);
+  im.models = std::make_unique<DecoderModels>(im.hs);
+  if (rep.tracing(T_TOP))
+    rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
+  im.dict = Dictionary::load(opt.dict_file);
+  im.net_opts = network_options_from(cfg);
+  im.out_labels = label_options_from(cfg);
+  if (!opt.lab_out_format.empty())
+    im.out_labels.target_format = label_format_from_string(opt.lab_out_format);
+  im.labels.set_options(label_options_from(cfg));
+  for (const auto& m : opt.mlfs) im.labels.add_mlf(m);
+  if (!opt.lab_in_dir.empty()) im.labels.set_label_dir(opt.lab_in_dir);
+  im.labels.set_label_ext(opt.lab_in_ext);
+  if (!opt.lab_in_format.empty()) im.labels.set_format(opt.lab_in_format);
+
+  if (!opt.net_file.empty()) {
+    if (!file_exists(opt.net_file))
+      raise(3210, "DoRecognition: Cannot open Word Net file " + opt.net_file);
+    Lattice lat = read_slf(opt.net_file);
+    if (rep.tracing(T_TOP))
+      rep.printf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
+                 static_cast<int>(lat.links.size()));
+    im.net = std::make_unique<Network>(expand_network(lat, im.dict, model_lookup(), im.net_opts));
+    for (const auto& [code, text] : network_warnings(*im.net)) rep.warning(code, text);
+    if (rep.tracing(T_TOP))
+      rep.printf("Created network with %d nodes / %d links\n", im.net->num_nodes(),
+                 im.net->num_links());
+  }
+}
+
+HVite::~HVite() = default;
+
+const DecoderModels& HVite::models() const { return *impl_->models; }
+const Network* HVite::network() const { return impl_->net.get(); }
+const Dictionary& HVite::dictionary() const { return impl_->dict; }
+
+ModelLookup HVite::model_lookup() const {
+  const DecoderModels* m = impl_->models.get();
+  return [m](const std::string& unit, int* hmm, bool* tee) {
+    int i = m->find(unit);
+    if (i < 0) return false;
+    *hmm = i;
+    *tee = m->hmm(i).tee;
+    return true;
+  };
+}
+
+std::string HVite::make_label_name(const std::string& file) const {
+  return make_output_name(file, opt_.lab_dir, opt_.lab_ext);
+}
+
+FileOutcome HVite::process(const std::string& file) const {
+  FileOutcome out;
+  process_into(file, out);
+  return out;
+}
+
+void HVite::process_into(const std::string& file, FileOutcome& out) const {
+  const bool top = rep_.tracing(T_TOP);
+  if (impl_->net) {
+    if (top) out.log += strf("File: %s\n", file.c_str());
+    decode(file, *impl_->net, out, opt_.dec.gen_beam, false);
+    return;
+  }
+  if (top) out.log += strf("Aligning File: %s\n", file.c_str());
+  Lattice lat;
+  if (opt_.net_per_file) {
+    std::string lfn = make_output_name(file, opt_.lab_in_dir, opt_.lab_in_ext);
+    lat = read_slf(lfn);
+    if (top)
+      out.log += strf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
+                      static_cast<int>(lat.links.size()));
+  } else {
+    Transcription t = impl_->labels.load_for(file);
+    std::vector<std::string> words;
+    if (!t.alternatives.empty())
+      for (const Label& l : t.alternatives[0].labels) words.push_back(l.name);
+    if (t.alternatives.empty() && opt_.boundary.empty())
+      raise(3233, "DoAlignment: cannot align empty transcription");
+    lat = lattice_from_words(words, opt_.boundary, impl_->dict);
+    if (top)
+      out.log += strf("Created lattice with %d nodes / %d arcs from label file\n",
+                      static_cast<int>(lat.nodes.size()), static_cast<int>(lat.links.size()));
+  }
+  Network net = expand_network(lat, impl_->dict, model_lookup(), impl_->net_opts);
+  for (const auto& [code, text] : network_warnings(net)) out.log += rep_.warning_line(code, text);
+  if (opt_.beam_inc <= 0.0) {
+    decode(file, net, out, opt_.dec.gen_beam, false);
+    return;
+  }
+  // -t beam inc limit: retry with wider beams until a token survives.
+  double beam = opt_.dec.gen_beam;
+  bool done = decode(file, net, out, beam, true);
+  beam += opt_.beam_inc;
+  while (!done && beam <= opt_.beam_lim - opt_.beam_inc) {
+    done = decode(file, net, out, beam, true);
+    beam += opt_.beam_inc;
+  }
+  if (!done) decode(file, net, out, beam, false);
+}
+
+// A thread keeps its decoder while the network stays the same, so its token
+// slots and record pools are made once, not once per file. (Only the
+// recognition network lives long enough; the HVite object's serial number
+// tells a new object's network from an old one.) Other networks get a
+// decoder in local.
+Decoder& HVite::decoder_for(const Network& net, double beam,
+                            std::unique_ptr<Decoder>& local) const {
+  DecoderOptions dopt = opt_.dec;
+  dopt.gen_beam = beam;
+  thread_local struct {
+    uint64_t serial = 0;
+    double beam = 0;
+    std::unique_ptr<Decoder> dec;
+  } cached;
+  if (&net != impl_->net.get()) {
+    local = std::make_unique<Decoder>(net, *impl_->models, dopt);
+    return *local;
+  }
+  if (!cached.dec || cached.serial != impl_->serial || cached.beam != beam) {
+    cached.dec = std::make_unique<Decoder>(net, *impl_->models, dopt);
+    cached.serial = impl_->serial;
+    cached.beam = beam;
+  }
+  return *cached.dec;
+}
+
+// HTK's -T 1 line for a file: the best path's words and its scores.
+std::string HVite::summary(const DecodeResult& res) const {
+  std::string line;
+  float aclk = 0.0f, lmlk = 0.0f;
+  const DecoderOptions& d = opt_.dec;
+  for (const WordArc& a : res.arcs) {
+    if (!a.is_final) line += (a.pron ? a.pron->word : std::string("!NULL")) + " ";
+    aclk += static_cast<float>(static_cast<float>(a.aclike) +
+                               static_cast<float>(a.prlike) * d.pr_scale);
+    lmlk += static_cast<float>(static_cast<float>(a.lmlike) * d.lm_scale + d.word_pen);
+  }
+  return line + strf(" ==  [%d frames] %.4f [Ac=%.1f LM=%.1f] (Act=%.1f)\n", res.frames,
+                     (aclk + lmlk) / res.frames, aclk, lmlk,
+                     static_cast<float>(res.total_active) / res.frames);
+}
+
+// The labels (1-best, or N-best from the lattice) and the lattice file.
+void HVite::set_outputs(const std::string& file, const DecodeResult& res, int64_t period,
+                        FileOutcome& out) const {
+  const DecoderModels& m = *impl_->models;
+  LabelScoring sc;
+  sc.lm_scale = opt_.dec.lm_scale;
+  sc.word_pen = opt_.dec.word_pen;
+  sc.pr_scale = opt_.dec.pr_scale;
+  sc.states = opt_.dec.states;
+  sc.models = opt_.dec.models;
+  sc.period = period;
+  if (opt_.dec.n_toks > 1) {
+    if (!opt_.lat_ext.empty()) {
+      LatticeHeader head;
+      head.utterance = file;
+      head.lmname = opt_.net_file;
+      head.vocab = opt_.dict_file;
+      head.period = period;
+      head.model_level = opt_.dec.models;
+      out.lattice_text = format_hvite_lattice(res.lattice, m, opt_.lat_fields, head);
+      out.lattice_name = make_output_name(file, opt_.lab_dir, opt_.lat_ext);
+      out.has_lattice = true;
+    }
+    // With lattices written, HTK writes the best transcription only.
+    const int n = opt_.lat_ext.empty() ? opt_.n_trans : 1;
+    out.labels = Transcription();
+    for (const auto& path : best_paths(res.lattice, n)) {
+      DecodeResult one;
+      one.arcs = path_arcs(res.lattice, path);
+      Transcription t = transcription_from_result(one, m, sc);
+      out.labels.alternatives.push_back(std::move(t.alternatives.front()));
+    }
+  } else {
+    out.labels = transcription_from_result(res, m, sc);
+  }
+  if (opt_.has_lab_form) format_transcription(out.labels, opt_.lab_form, sc);
+  out.has_labels = true;
+  out.label_name = make_label_name(file);
+}
+
+bool HVite::decode(const std::string& file, const Network& net, FileOutcome& out, double beam,
+                   bool restartable) const {
+  const DecoderModels& m = *impl_->models;
+  const bool top = rep_.tracing(T_TOP);
+  Observations obs = read_observations(file, cfg_);
+  if (plain_kind(obs.kind) != plain_kind(m.parm_kind()))
+    raise(3231, strf("ProcessFile: Incompatible sample kind %s vs %s",
+                     kind_to_string(plain_kind(obs.kind)).c_str(),
+                     kind_to_string(plain_kind(m.parm_kind())).c_str()));
+  if (obs.dim() != m.vec_size())
+    raise(8571, strf("ProcessFile: data in %s has %d values per frame but the models expect %d",
+                     file.c_str(), obs.dim(), m.vec_size()));
+
+  std::unique_ptr<Decoder> local;
+  Decoder& dec = decoder_for(net, beam, local);
+  dec.start();
+  for (int t = 0; t < obs.frames(); ++t) dec.process(obs.data.row(t).data());
+  DecodeResult res = dec.finish(opt_.force_out);
+  if (res.frames == 0)
+    out.warnings.push_back({-8570, "CompleteRecognition: No observations processed"});
+  if (res.arcs.empty() && restartable) {
+    if (top) out.log += strf("No tokens survived to final node of network at beam %.1f\n", beam);
+    return false;
+  }
+  if (!res.survived && restartable) return false;
+  if (res.arcs.empty()) {
+    if (top) out.log += "No tokens survived to final node of network\n";
+    out.warnings.push_back(
+        {-8570, strf("ProcessFile: no token survived to the end of the network for %s, "
+                     "no labels written", file.c_str())});
+    return false;
+  }
+  if (!res.survived && top)
+    out.log +=
+        "No tokens survived to final node of network\n"
+        "  Output most likely partial hypothesis within network\n";
+  if (top) out.log += summary(res);
+  set_outputs(file, res, obs.sample_period, out);
+  return res.survived;
+}
+
+void HVite::run(const std::vector<std::string>& files) {
+  const bool top = rep_.tracing(T_TOP);
+  if (!impl_->net && top) {
+    rep_.print(opt_.net_per_file ? "New network will be used for each file\n"
+                                 : "Label file will be used to align each file\n");
+    rep_.flush();
+  }
+  Reporter err_rep(rep_.tool(), stderr);
+  std::unique_ptr<MlfWriter> mlf;
+  if (!opt_.out_mlf.empty()) mlf = std::make_unique<MlfWriter>(opt_.out_mlf, impl_->out_labels);
+  std::vector<std::pair<std::string, Transcription>> label_files;
+
+  auto emit = [&](FileOutcome& o) {
+    rep_.print(o.log);
+    rep_.flush();
+    for (const auto& w : o.warnings) err_rep.warning(w.first, w.second);
+    if (o.has_lattice) write_file_atomic(o.lattice_name, o.lattice_text, 3211);
+    if (!o.has_labels) return;
+    if (mlf)
+      mlf->add(o.label_name, o.labels);
+    else
+      label_files.emplace_back(o.label_name, std::move(o.labels));
+  };
+
+  const size_t n = files.size();
+  const int nthreads = std::max(1, std::min<int>(opt_.threads, static_cast<int>(n)));
+  if (nthreads <= 1) {
+    for (const auto& f : files) {
+      FileOutcome o;
+      try {
+        process_into(f, o);
+      } catch (...) {
+        rep_.print(o.log);
+        rep_.flush();
+        throw;
+      }
+      emit(o);
+    }
+  } else {
+    // Workers take files in order; results are emitted in file order.
+    std::vector<FileOutcome> outs(n);
+    std::vector<std::exception_ptr> errs(n);
+    std::vector<char> done(n, 0);
+    std::atomic<size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::mutex mu;
+    std::condition_variable cv;
+    std::vector<std::thread> pool;
+    for (int k = 0; k < nthreads; ++k)
+      pool.emplace_back([&] {
+        for (;;) {
+          if (stop) break;
+          size_t i = next++;
+          if (i >= n) break;
+          try {
+            process_into(files[i], outs[i]);
+          } catch (...) {
+            errs[i] = std::current_exception();
+          }
+          std::lock_guard<std::mutex> lk(mu);
+          done[i] = 1;
+          cv.notify_all();
+        }
+      });
+    std::exception_ptr failure;
+    for (size_t i = 0; i < n && !failure; ++i) {
+      {
+        std::unique_lock<std::mutex> lk(mu);
+        cv.wait(lk, [&] { return done[i] != 0; });
+      }
+      if (errs[i]) {
+        rep_.print(outs[i].log);
+        rep_.flush();
+        failure = errs[i];
+        stop = true;
+        break;
+      }
+      emit(outs[i]);
+      outs[i] = FileOutcome();
+    }
+    stop = true;
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+  if (mlf) mlf->commit();
+  for (const auto& lf : label_files) write_label_file(lf.first, lf.second, impl_->out_labels);
+}
+
+}  // namespace ghtk
