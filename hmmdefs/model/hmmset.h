@@ -20,17 +20,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "htkio/base/log_math.h"
+
 #include "htkio/parm/parmkind.h"  // ParmKind: HTK parameter kind codes
 
 namespace ghtk {
 
 // HTK's log-domain conventions (HMath.h).
-constexpr double LZERO = -1.0e10;    // ~log(0)
-constexpr double LSMALL = -0.5e10;   // log values below this count as LZERO
-constexpr double MINEARG = -708.3;   // lowest exp() argument
-constexpr double MINLARG = 2.45e-308;  // lowest log() argument
-constexpr double MINMIX = 1.0e-5;    // mixture weights at or below this are unused
-constexpr double LMINMIX = -11.5129254649702;  // log(MINMIX)
 constexpr double TPI = 6.28318530717959;       // 2*pi as HTK writes it
 
 

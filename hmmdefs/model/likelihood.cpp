@@ -9,17 +9,8 @@
 namespace ghtk {
 
 namespace {
-const double kMinLogExp = -std::log(-LZERO);  // HTK minLogExp
-
 using ArrayMap = Eigen::Map<const Eigen::ArrayXf>;
 }  // namespace
-
-double log_add(double x, double y) {
-  if (x < y) std::swap(x, y);
-  double diff = y - x;
-  if (diff < kMinLogExp) return x < LSMALL ? LZERO : x;
-  return x + std::log(1.0 + std::exp(diff));
-}
 
 // HTK's DOutP/IDOutP/FOutP, single precision as there.
 double gaussian_log_prob(const MixPdf& mp, const float* x) {

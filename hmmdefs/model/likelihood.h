@@ -6,11 +6,10 @@
 #include <vector>
 
 #include "hmmdefs/model/hmmset.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk {
 
-// HTK's LAdd: log(exp(x) + exp(y)), LZERO when both are below LSMALL.
-double log_add(double x, double y);
 
 // gConst = n log(2 pi) + log|Sigma|, computed in single precision as HTK
 // (FixDiagGConst and friends). Full covariance: from the inverse matrix.

@@ -9,33 +9,16 @@
 #include <vector>
 
 #include "hmmdefs/model/gauss_blocks.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk::fb {
 
-// HTK's log-arithmetic constants (HMath.h).
-constexpr double kLZero = -1.0e10;    // log(0)
-constexpr double kLSmall = -0.5e10;   // below this a log value counts as log(0)
-constexpr double kMinEArg = -708.3;   // smallest argument given to exp()
-constexpr double kMinLArg = 2.45e-308;  // smallest argument given to log()
-constexpr double kMinMix = 1.0e-5;    // smallest usable mixture weight
-constexpr double kLMinMix = -11.5129254649702;  // log(kMinMix)
 constexpr double kNoPrune = 1.0e20;   // "no pruning" beam
-
-// HTK's LAdd: log(e^x + e^y) with its cut-off (terms more than
-// log(-kLZero) below the larger are dropped; results below kLSmall are
-// kLZero).
-inline double log_add(double x, double y) {
-  static const double min_log_exp = -std::log(-kLZero);
-  if (x < y) std::swap(x, y);
-  const double diff = y - x;
-  if (diff < min_log_exp) return x < kLSmall ? kLZero : x;
-  return x + std::log(1.0 + std::exp(diff));
-}
 
 struct MixComp {
   int gauss = 0;             // index into FlatSet gaussian arrays
   double weight = 1.0;       // linear weight
-  double log_weight = 0.0;   // log weight (kLZero when weight is 0)
+  double log_weight = 0.0;   // log weight (LZERO when weight is 0)
 };
 
 struct FlatState {
@@ -49,7 +32,7 @@ struct FlatTrans {
   int min_dur = 0;               // fewest frames needed to pass through
   int acc = 0;                   // accumulator block
   double a(int i, int j) const { return log_a[(i - 1) * n + (j - 1)]; }
-  // The transitions that exist (log_a > kLSmall), so inner loops skip the
+  // The transitions that exist (log_a > LSMALL), so inner loops skip the
   // zeros; every list is in ascending state order, the order HTK sums in.
   struct Arc {
     int from, to;

@@ -19,7 +19,7 @@ int min_duration(const FlatTrans& t) {
     for (int i = 1; i < N; ++i) {
       if (d[i] > N) continue;
       for (int j = 2; j <= N; ++j) {
-        if (i == j || t.a(i, j) <= kLSmall) continue;
+        if (i == j || t.a(i, j) <= LSMALL) continue;
         const int dj = d[i] + (j == N ? 0 : 1);
         if (dj < d[j]) d[j] = dj, changed = true;
       }
@@ -47,19 +47,19 @@ void FlatTrans::index_arcs() {
     succ_off[i] = static_cast<int>(succ.size());
     if (i > 1 && i < N)
       for (int j = 2; j < N; ++j)
-        if (a(i, j) > kLSmall) succ.push_back({i, j, a(i, j)});
+        if (a(i, j) > LSMALL) succ.push_back({i, j, a(i, j)});
   }
   succ_off[N + 1] = static_cast<int>(succ.size());
   for (int j = 1; j <= N; ++j) {
     pred_off[j] = static_cast<int>(pred.size());
     if (j > 1 && j < N)
       for (int i = 2; i < N; ++i)
-        if (a(i, j) > kLSmall) pred.push_back({i, j, a(i, j)});
+        if (a(i, j) > LSMALL) pred.push_back({i, j, a(i, j)});
   }
   pred_off[N + 1] = static_cast<int>(pred.size());
   for (int i = 1; i < N; ++i)
     for (int j = 2; j <= N; ++j)
-      if (a(i, j) > kLSmall) all.push_back({i, j, a(i, j)});
+      if (a(i, j) > LSMALL) all.push_back({i, j, a(i, j)});
 }
 
 ForwardBackward::ForwardBackward(const FlatSet& set, PruneSettings prune, UpdateFlags flags)
@@ -92,10 +92,10 @@ double ForwardBackward::state_prob(int s, const float* x) {
   if (st.n_comp == 1) {
     p = gauss_prob(set_.comps[st.first_comp].gauss, x);
   } else {
-    p = static_cast<float>(kLZero);
+    p = static_cast<float>(LZERO);
     for (int m = 0; m < st.n_comp; ++m) {
       const MixComp& c = set_.comps[st.first_comp + m];
-      if (c.log_weight > kLMinMix) {
+      if (c.log_weight > LMINMIX) {
         const float wp = static_cast<float>(c.log_weight) + gauss_prob(c.gauss, x);
         p = static_cast<float>(log_add(p, wp));
       }
@@ -120,7 +120,7 @@ void ForwardBackward::set_out_probs(int t, int q_hi, int q_lo) {
   for (int q = q_lo; q <= q_hi; ++q) {
     const FlatModel& m = model(q);
     double* o = &out_buf_[c.pos + off_[q] - off_[q_lo]];
-    o[0] = o[m.n_states - 1] = kLZero;
+    o[0] = o[m.n_states - 1] = LZERO;
     for (int j = 2; j < m.n_states; ++j) o[j - 1] = state_prob(m.states[j - 2], x);
   }
 }
@@ -179,10 +179,10 @@ bool ForwardBackward::backward(double thresh) {
     bqt = beta(T, q);
     bqt[N - 1] = (q == Q) ? 0.0 : beta(T, q + 1)[lNq - 1] + a1N;
     for (int i = 2; i < N; ++i) bqt[i - 1] = A.a(i, N) + bqt[N - 1];
-    double x = kLZero;
+    double x = LZERO;
     for (int j = 2; j < N; ++j) {
       const double a = A.a(1, j), y = bqt[j - 1];
-      if (a > kLSmall && y > kLSmall) x = log_add(x, a + out(T, q, j) + y);
+      if (a > LSMALL && y > LSMALL) x = log_add(x, a + out(T, q, j) + y);
     }
     bqt[0] = x;
     lNq = N;
@@ -190,22 +190,22 @@ bool ForwardBackward::backward(double thresh) {
   }
   // Columns T-1 .. 1.
   for (int t = T - 1; t >= 1; --t) {
-    double gmax = kLZero;
+    double gmax = LZERO;
     int startq = q_hi_[t + 1];
     endq = (q_lo_[t + 1] == 1) ? 1 : ((q_lo_[t] >= q_lo_[t + 1]) ? q_lo_[t] : q_lo_[t + 1] - 1);
     while (endq > 1 && min_dur_[endq - 1] == 0) endq--;
     set_out_probs(t, startq, endq);
     open_column(t, endq, startq);
     for (int q = startq; q >= endq; --q) {
-      double lmax = kLZero;
+      double lmax = LZERO;
       const FlatTrans& A = tr(q);
       const int N = A.n;
       bqt = beta(t, q);
       const bool have_next = has_beta(t + 1, q);
       const double* bqt1 = have_next ? beta(t + 1, q) : nullptr;
       const double* bq1t1 = (q < Q && has_beta(t + 1, q + 1)) ? beta(t + 1, q + 1) : nullptr;
-      double bN = bq1t1 ? bq1t1[0] : kLZero;
-      if (q < startq && a1N > kLSmall) bN = log_add(bN, beta(t, q + 1)[lNq - 1] + a1N);
+      double bN = bq1t1 ? bq1t1[0] : LZERO;
+      if (q < startq && a1N > LSMALL) bN = log_add(bN, beta(t, q + 1)[lNq - 1] + a1N);
       bqt[N - 1] = bN;
       for (int i = N - 1; i > 1; --i) {
         double x = A.a(i, N) + bN;
@@ -214,17 +214,17 @@ bool ForwardBackward::backward(double thresh) {
           for (int k = A.succ_off[i]; k < A.succ_off[i + 1]; ++k) {
             const int j = A.succ[k].to;
             const double y = bqt1[j - 1];
-            if (y > kLSmall) x = log_add(x, A.succ[k].a + o1[j - 1] + y);
+            if (y > LSMALL) x = log_add(x, A.succ[k].a + o1[j - 1] + y);
           }
         }
         bqt[i - 1] = x;
         if (x > lmax) lmax = x;
         if (x > gmax) gmax = x;
       }
-      double x = kLZero;
+      double x = LZERO;
       for (int j = 2; j < N; ++j) {
         const double a = A.a(1, j), y = bqt[j - 1];
-        if (a > kLSmall && y > kLSmall) x = log_add(x, a + out(t, q, j) + y);
+        if (a > LSMALL && y > LSMALL) x = log_add(x, a + out(t, q, j) + y);
       }
       bqt[0] = x;
       max_p_[q] = lmax;
@@ -247,7 +247,7 @@ bool ForwardBackward::backward(double thresh) {
     q_lo_[t] = endq;
   }
   pr_ = bqt[0];
-  return pr_ > kLSmall;
+  return pr_ > LSMALL;
 }
 
 bool ForwardBackward::run(const std::vector<int>& models, const float* obs, int T,
@@ -285,7 +285,7 @@ bool ForwardBackward::run(const std::vector<int>& models, const float* obs, int 
   q_hi_.assign(T + 1, 0);
   bcol_.assign(T + 1, Column{});
   ocol_.assign(T + 1, Column{});
-  max_p_.assign(Q + 2, kLZero);
+  max_p_.assign(Q + 2, LZERO);
   if (static_cast<int>(occt_.size()) < max_n + 1) occt_.assign(max_n + 1, 0.0);
 
   double thresh = prune_.init;
@@ -308,18 +308,18 @@ bool ForwardBackward::run(const std::vector<int>& models, const float* obs, int 
 // The largest alpha.beta of model q at time t (alpha_ holds column t),
 // counting the exits of tee models before it (HTK's MaxModelProb).
 double ForwardBackward::max_model_prob(int q, int t, int minq) const {
-  double maxp = kLZero;
+  double maxp = LZERO;
   if (q > 1) {
     int n1 = model(q - 1).n_states;
     maxp = has_beta(t, q - 1) ? alpha_[off_[q - 1] + n1 - 1] +
                                     beta(t, q - 1)[n1 - 1]
-                              : kLZero;
-    for (int qx = q - 1; qx > minq && tr(qx).a(1, n1) > kLSmall; --qx) {
+                              : LZERO;
+    for (int qx = q - 1; qx > minq && tr(qx).a(1, n1) > LSMALL; --qx) {
       const int qx1 = qx - 1;
       n1 = model(qx1).n_states;
       const double x = has_beta(t, qx1) ? alpha_[off_[qx1] + n1 - 1] +
                                               beta(t, qx1)[n1 - 1]
-                                        : kLZero;
+                                        : LZERO;
       if (x > maxp) maxp = x;
     }
   }
@@ -340,8 +340,8 @@ double ForwardBackward::max_model_prob(int q, int t, int minq) const {
 void ForwardBackward::forward(UttAccum& acc, Reporter& rep) {
   const int Q = Q_, T = T_;
   const size_t S = off_[Q + 1];
-  alpha_.assign(S, kLZero);
-  alpha1_.assign(S, kLZero);
+  alpha_.assign(S, LZERO);
+  alpha1_.assign(S, LZERO);
   auto al = [&](std::vector<double>& col, int q) { return &col[off_[q]]; };
   // t = 1
   int start = 1, end = q_hi_[1];
@@ -354,17 +354,17 @@ void ForwardBackward::forward(UttAccum& acc, Reporter& rep) {
       aq[0] = (q == 1) ? 0.0 : al(alpha_, q - 1)[0] + a1N;
       for (int j = 2; j < N; ++j) {
         const double a = A.a(1, j);
-        aq[j - 1] = (a > kLSmall) ? aq[0] + a + out(1, q, j) : kLZero;
+        aq[j - 1] = (a > LSMALL) ? aq[0] + a + out(1, q, j) : LZERO;
       }
-      double x = kLZero;
+      double x = LZERO;
       for (int i = 2; i < N; ++i) {
         const double a = A.a(i, N);
-        if (a > kLSmall) x = log_add(x, aq[i - 1] + a);
+        if (a > LSMALL) x = log_add(x, aq[i - 1] + a);
       }
       aq[N - 1] = x;
       a1N = A.a(1, N);
     }
-    for (size_t k = off_[end + 1]; k < S; ++k) alpha_[k] = kLZero;
+    for (size_t k = off_[end + 1]; k < S; ++k) alpha_[k] = LZERO;
   }
   for (int t = 1; t <= T; ++t) {
     if (t > 1) {
@@ -383,9 +383,9 @@ void ForwardBackward::forward(UttAccum& acc, Reporter& rep) {
       while (eq < Q && min_dur_[eq] == 0) eq++;
       if (eq > q_hi_[t]) eq = q_hi_[t];
       std::swap(alpha_, alpha1_);
-      for (size_t k = 0; k < static_cast<size_t>(off_[sq]); ++k) alpha_[k] = kLZero;
+      for (size_t k = 0; k < static_cast<size_t>(off_[sq]); ++k) alpha_[k] = LZERO;
       int lNq, Nq = (sq == 1) ? 0 : model(sq - 1).n_states;
-      double a1N = 0.0, x = kLZero;
+      double a1N = 0.0, x = LZERO;
       for (int q = sq; q <= eq; ++q) {
         lNq = Nq;
         const FlatTrans& A = tr(q);
@@ -393,30 +393,30 @@ void ForwardBackward::forward(UttAccum& acc, Reporter& rep) {
         double* aq = al(alpha_, q);
         const double* laq = al(alpha1_, q);
         if (q == 1) {
-          aq[0] = kLZero;
+          aq[0] = LZERO;
         } else {
           aq[0] = al(alpha1_, q - 1)[lNq - 1];
-          if (q > sq && a1N > kLSmall) aq[0] = log_add(aq[0], al(alpha_, q - 1)[0] + a1N);
+          if (q > sq && a1N > LSMALL) aq[0] = log_add(aq[0], al(alpha_, q - 1)[0] + a1N);
         }
         const double* o = out_row(t, q);
         for (int j = 2; j < Nq; ++j) {
           const double a = A.a(1, j);
-          x = (a > kLSmall) ? a + aq[0] : kLZero;
+          x = (a > LSMALL) ? a + aq[0] : LZERO;
           for (int k = A.pred_off[j]; k < A.pred_off[j + 1]; ++k) {
             const double y = laq[A.pred[k].from - 1];
-            if (y > kLSmall) x = log_add(x, y + A.pred[k].a);
+            if (y > LSMALL) x = log_add(x, y + A.pred[k].a);
           }
           aq[j - 1] = x + o[j - 1];
         }
-        x = kLZero;
+        x = LZERO;
         for (int i = 2; i < Nq; ++i) {
           const double a = A.a(i, Nq), y = aq[i - 1];
-          if (a > kLSmall && y > kLSmall) x = log_add(x, y + a);
+          if (a > LSMALL && y > LSMALL) x = log_add(x, y + a);
         }
         aq[Nq - 1] = x;
         a1N = A.a(1, Nq);
       }
-      for (size_t k = off_[eq + 1]; k < S; ++k) alpha_[k] = kLZero;
+      for (size_t k = off_[eq + 1]; k < S; ++k) alpha_[k] = LZERO;
       if (t == T && std::fabs((x - pr_) / T) > 0.001)
         rep.warning(7391, strf("StepAlpha: Forward/Backward Disagree %f/%f", x, pr_));
       start = sq;
@@ -442,15 +442,15 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
   double* occt = occt_.data();
   for (int i = 1; i <= N; ++i) {
     double x = aqt[i - 1] + bqt[i - 1];
-    if (i == 1 && bq1t && A.a(1, N) > kLSmall) x = log_add(x, aqt[0] + bq1t[0] + A.a(1, N));
+    if (i == 1 && bq1t && A.a(1, N) > LSMALL) x = log_add(x, aqt[0] + bq1t[0] + A.a(1, N));
     x -= pr;
-    occt[i] = (x > kMinEArg) ? std::exp(x) : 0.0;
+    occt[i] = (x > MINEARG) ? std::exp(x) : 0.0;
   }
   const float* ot = obs_ + static_cast<size_t>(t - 1) * set_.dim;
   const int dim = set_.dim;
   if (flags_.means || flags_.vars || flags_.weights) {
     for (int j = 2; j < N; ++j) {
-      double initx = kLZero;
+      double initx = LZERO;
       if (set_.max_mix > 1) {
         initx = A.a(1, j) + aqt[0];
         if (t > 1)
@@ -467,13 +467,13 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
         for (int c = 0; c < st.n_comp; ++c) {
           const MixComp& mc = set_.comps[st.first_comp + c];
           comp_cache_[st.first_comp + c] =
-              mc.log_weight > kLMinMix ? gauss_prob(mc.gauss, ot) : kLZero;
+              mc.log_weight > LMINMIX ? gauss_prob(mc.gauss, ot) : LZERO;
         }
       }
       double ste_sum = 0.0;
       for (int c = 0; c < st.n_comp; ++c) {
         const MixComp& mc = set_.comps[st.first_comp + c];
-        if (!(mc.log_weight > kLMinMix)) continue;
+        if (!(mc.log_weight > LMINMIX)) continue;
         const double x = mmix ? initx + mc.log_weight + comp_cache_[st.first_comp + c]
                               : aqt[j - 1] + bqt[j - 1] - pr;
         if (!(-x < prune_.min_frwd)) continue;
@@ -530,10 +530,10 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
         else use = false, x = 0.0;
       } else if (i > 1) x = aqt[i - 1] + a + bqt[N - 1] - pr;
       else use = false, x = 0.0;
-      if (use && x > kMinEArg) ti[j - 1] += std::exp(x);
+      if (use && x > MINEARG) ti[j - 1] += std::exp(x);
       if (i == 1 && j == N && bq1t) {  // tee transition
         const double xt = aqt[0] + a + bq1t[0] - pr;
-        if (xt > kMinEArg) ti[N - 1] += std::exp(xt);
+        if (xt > MINEARG) ti[N - 1] += std::exp(xt);
       }
     }
   }

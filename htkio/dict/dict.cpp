@@ -10,13 +10,14 @@
 #include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 #include "htkio/slf/slf.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk {
 
 float Pronunciation::log_prob() const {
   const float p = static_cast<float>(prob);
   if (p >= 1e-6f && p <= 1.0f) return static_cast<float>(std::log(static_cast<double>(p)));
-  return p >= 0.0f && p < 1e-6f ? -1.0e10f : 0.0f;
+  return p >= 0.0f && p < 1e-6f ? LZEROF : 0.0f;
 }
 
 namespace {

@@ -1,4 +1,5 @@
 #include "lattice/decoder/decoder.h"
+#include "htkio/base/log_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@
 namespace ghtk {
 
 namespace {
-constexpr float kLSmall = -0.5e10f;
-constexpr float kLZero = -1.0e10f;
 }  // namespace
 
 Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderOptions& opt)
@@ -45,8 +44,8 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
   prev_.assign(n + 2, -1);
   active_.assign(n, 0);
   ooo_.assign(n, 0);
-  max_.assign(n, kLZero);
-  wdlk_.assign(n, kLZero);
+  max_.assign(n, LZEROF);
+  wdlk_.assign(n, LZEROF);
   buf_.assign(maxn, null_tok());
   cache_ = models.make_cache();
   qsa_.reserve(n);
@@ -72,13 +71,13 @@ void Decoder::attach(int node) {
   Tok* t = toks(node);
   for (int k = 0; k < nslots_[node]; ++k) t[k] = null_tok();
   if (ntok_) init_sets(node);
-  max_[node] = kLZero;
+  max_[node] = LZEROF;
   next_[node] = tail_;
   prev_[node] = prev_[tail_];
   next_[prev_[tail_]] = node;
   prev_[tail_] = node;
   active_[node] = 1;
-  wdlk_[node] = net_.nodes[node].wd0 ? like_to_word(node) : kLZero;
+  wdlk_[node] = net_.nodes[node].wd0 ? like_to_word(node) : LZEROF;
   ++nact_;
   ooo_[node] = 1;
   reorder(node);
@@ -124,7 +123,7 @@ void Decoder::reorder(int node) {
 
 // Best LM score from an HMM exit to a word end within the frame.
 float Decoder::like_to_word(int node) const {
-  float best = kLZero;
+  float best = LZEROF;
   const NetNode& nd = net_.nodes[node];
   const NetLink* l = net_.links_of(nd);
   for (int i = 0; i < nd.num_links; ++i) {
@@ -201,7 +200,7 @@ void Decoder::step_hmm1(int node) {
       ex.like = like;
     }
   }
-  if (ex.like > kLSmall) {
+  if (ex.like > LSMALLF) {
     double to_word = ex.like + wdlk_[node];
     if (to_word > word_max_.like) word_max_.like = to_word;
     if (!info_[node].tr0 && opt_.models)
@@ -221,14 +220,14 @@ void Decoder::step_hmm2(int node) {
     ex = s[0];
     ex.like = like;
   }
-  if (opt_.models && ex.like > kLSmall)
+  if (opt_.models && ex.like > LSMALLF)
     ex.align = new_align(node, -1, ex.like - ex.lm * scale_, frame_, ex.align);
 }
 
 void Decoder::step_word1(int node) {
   Tok* s = toks(node);
   s[0] = s[1] = null_tok();
-  max_[node] = kLZero;
+  max_[node] = LZEROF;
 }
 
 void Decoder::step_word2(int node) {
@@ -281,7 +280,7 @@ void Decoder::prune_max_active() {
   if (qsa_.size() < m + 1) return;
   std::nth_element(qsa_.begin(), qsa_.begin() + m, qsa_.end(), std::greater<float>());
   float thresh = qsa_[m];
-  if (!(thresh > kLSmall)) return;
+  if (!(thresh > LSMALLF)) return;
   for (int n = next_[head_]; n != tail_;) {
     int nx = next_[n];
     if (max_[n] < thresh) detach(n);
@@ -327,7 +326,7 @@ void Decoder::start() {
   t.path = -1;
   max_[net_.initial] = 0.0f;
   gen_max_ = word_max_ = null_tok();
-  gen_thresh_ = word_thresh_ = nthresh_ = kLSmall;
+  gen_thresh_ = word_thresh_ = nthresh_ = LSMALLF;
   external_pass();
 }
 
@@ -345,12 +344,12 @@ void Decoder::process(const float* frame) {
       step_word1(n);
   }
   word_thresh_ = static_cast<float>(word_max_.like - opt_.word_beam);
-  if (word_thresh_ < kLSmall) word_thresh_ = kLSmall;
+  if (word_thresh_ < LSMALLF) word_thresh_ = LSMALLF;
   gen_thresh_ = static_cast<float>(gen_max_.like - opt_.gen_beam);
-  if (gen_thresh_ < kLSmall) gen_thresh_ = kLSmall;
+  if (gen_thresh_ < LSMALLF) gen_thresh_ = LSMALLF;
   if (ntok_) {
     nthresh_ = static_cast<float>(gen_max_.like - opt_.n_beam);
-    if (nthresh_ < kLSmall / 2) nthresh_ = kLSmall / 2;
+    if (nthresh_ < LSMALLF / 2) nthresh_ = LSMALLF / 2;
   }
   external_pass();
   if (paths_.size() + aligns_.size() + alts_.size() > gc_at_) collect_garbage();
@@ -510,7 +509,7 @@ DecodeResult Decoder::finish(bool force) {
     res.survived = true;
     end = &toks(fin)[1];
     if (ntok_) end_n = nrels(fin)[1], end_set = rels(fin) + ntok_;
-  } else if (force && gen_max_.like > kLSmall) {
+  } else if (force && gen_max_.like > LSMALLF) {
     end = &gen_max_;
   }
   if (!end) return res;
@@ -527,7 +526,7 @@ std::vector<FinalWord> Decoder::take_final_words() {
   for (int n = next_[head_]; n != tail_; n = next_[n]) {
     const Tok* t = toks(n);
     for (int k = 0; k < nslots_[n]; ++k) {
-      if (!(t[k].like > kLSmall)) continue;
+      if (!(t[k].like > LSMALLF)) continue;
       if (t[k].path < 0) return out;  // a token without any word yet
       scratch_.push_back(t[k].path);
     }

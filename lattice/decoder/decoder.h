@@ -32,6 +32,7 @@
 #include "lattice/decoder/decoder_models.h"
 #include "lattice/network/network.h"
 #include "lattice/decoder/word_lattice.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk {
 
@@ -124,9 +125,9 @@ class Decoder {
     int frame;
     double like;
   };
-  static constexpr Tok null_tok() { return Tok{-1.0e10, 0.0f, -1, -1}; }
+  static constexpr Tok null_tok() { return Tok{LZERO, 0.0f, -1, -1}; }
   static constexpr RelTok rel_max() { return RelTok{0.0f, 0.0f, -1, -1, -1}; }
-  static constexpr RelTok rel_null() { return RelTok{-1.0e10f, 0.0f, -1, -1, -1}; }
+  static constexpr RelTok rel_null() { return RelTok{LZEROF, 0.0f, -1, -1, -1}; }
 
   Tok* toks(int node) { return tok_.data() + tok_base_[node]; }
   int exit_slot(int node) const { return nslots_[node] - 1; }
@@ -197,7 +198,7 @@ class Decoder {
   int frame_ = 0;
 
   Tok gen_max_ = null_tok(), word_max_ = null_tok();
-  float gen_thresh_ = -0.5e10f, word_thresh_ = -0.5e10f;
+  float gen_thresh_ = LSMALLF, word_thresh_ = LSMALLF;
 
   std::vector<PathRec> paths_;
   std::vector<AlignRec> aligns_;
@@ -208,7 +209,7 @@ class Decoder {
   // N-best state: ntok_ relative tokens per slot, nrel_ of them in use;
   // an active node's slots' sets lie side by side at rel_of_[node].
   int ntok_ = 0;  // 0: one token per state
-  float nthresh_ = -0.5e10f;
+  float nthresh_ = LSMALLF;
   std::vector<int> nrel_;
   BlockPool<RelTok> rel_pool_;
   std::vector<RelTok*> rel_of_;

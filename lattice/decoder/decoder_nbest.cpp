@@ -8,11 +8,11 @@
 #include <algorithm>
 
 #include "lattice/decoder/decoder.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk {
 
 namespace {
-constexpr float kLSmall = -0.5e10f;
 }  // namespace
 
 void Decoder::init_sets(int node) {
@@ -171,7 +171,7 @@ void Decoder::step_hmm1_n(int node) {
   int& xn = sn[X];
   RelTok* xs = ss + X * K;
   gather_n(h, node, X, ex, xn, xs);
-  if (ex.like > kLSmall) {
+  if (ex.like > LSMALLF) {
     const double to_word = ex.like + wdlk_[node];
     if (to_word > word_max_.like) word_max_.like = to_word;
     if (!info_[node].tr0 && opt_.models)
@@ -191,7 +191,7 @@ void Decoder::step_hmm2_n(int node) {
   Tok cmp = s[0];
   cmp.like += h.t(0, X);
   merge(s[X], sn[X], ss + X * ntok_, cmp, sn[0], ss);
-  if (opt_.models && s[X].like > kLSmall)
+  if (opt_.models && s[X].like > LSMALLF)
     align_all(node, -1, s[X].like - s[X].lm * scale_, frame_, s[X], sn[X], ss + X * ntok_);
 }
 
@@ -200,7 +200,7 @@ void Decoder::step_word1_n(int node) {
   int* sn = nrels(node);
   s[0] = s[1] = null_tok();
   sn[0] = sn[1] = 1;
-  max_[node] = -1.0e10f;
+  max_[node] = LZEROF;
 }
 
 // A word end: the best token's history gets a new path record, the other

@@ -7,12 +7,11 @@
 
 #include "htkio/base/error.h"
 #include "lattice/decoder/word_lattice.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk {
 
 namespace {
-constexpr double kLZero = -1.0e10;
-constexpr double kLSmall = -0.5e10;
 }  // namespace
 
 double WordLattice::total_like(const LatticeArc& a) const {
@@ -52,7 +51,7 @@ std::vector<std::vector<int>> best_paths(const WordLattice& lat, int n) {
     }
   }
   std::vector<double> to_end(nn);
-  for (int i = 0; i < nn; ++i) to_end[i] = foll[i].empty() ? 0.0 : kLZero;
+  for (int i = 0; i < nn; ++i) to_end[i] = foll[i].empty() ? 0.0 : LZERO;
   for (int i = nn - 1; i > 0; --i) {
     const int node = order[i];
     for (int a : pred[node]) {
@@ -71,13 +70,13 @@ std::vector<std::vector<int>> best_paths(const WordLattice& lat, int n) {
   std::priority_queue<Key> queue;
   auto push = [&](double like, int arc, int prev) {
     const double score = like + to_end[lat.arcs[arc].end];
-    if (score < kLSmall) return;
+    if (score < LSMALL) return;
     entries.push_back({score, like, arc, prev});
     queue.push({score, static_cast<int>(entries.size()) - 1});
   };
   for (int i = 0; i < nn; ++i) {
     if (!pred[i].empty()) continue;
-    if (to_end[i] < kLSmall) raise(8522, "TranscriptionFromLattice: No route through lattice");
+    if (to_end[i] < LSMALL) raise(8522, "TranscriptionFromLattice: No route through lattice");
     for (int a : foll[i]) push(lat.total_like(lat.arcs[a]), a, -1);
   }
   auto same_word = [&](int x, int y) {

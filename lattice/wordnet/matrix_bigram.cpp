@@ -5,6 +5,7 @@
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
 #include "htkio/base/strings.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk {
 
@@ -64,7 +65,7 @@ MatrixBigram parse_matrix_bigram(const std::string& text, const std::string& ori
                          word->c_str(), row[j], where.c_str()));
       sum += row[j];
       // HTK's log of anything below its smallest log argument is LZERO.
-      row[j] = row[j] < 2.45e-308 ? -1.0e10f : static_cast<float>(std::log(row[j]));
+      row[j] = row[j] < MINLARG ? LZEROF : static_cast<float>(std::log(row[j]));
     }
     if (sum < 0.99 || sum > 1.01)
       r.warning(8151, strf("ReadMatBigram: Row %d of bigram %s adds up to %f", p, origin.c_str(), sum));

@@ -5,12 +5,12 @@
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 #include "transcription/scoring/scorer.h"
+#include "htkio/base/log_math.h"
 
 namespace ghtk {
 
 namespace {
 
-constexpr float kLZero = -1.0e10f;
 constexpr int kSpotWidth = 66;
 
 // HTK's AuxLabEndTime: a level-`level` label spans to the end of the last
@@ -67,7 +67,7 @@ void ResultsScorer::match_spot(const std::string& rec_name, const Transcription&
             static_cast<double>(end) >= mid;
     }
     float score = static_cast<float>(l.score.value_or(0.0));
-    if (score < kLZero) raise(3333, strf("AddSpot: score %f too small to store", score));
+    if (score < LZEROF) raise(3333, strf("AddSpot: score %f too small to store", score));
     int idx = index_of(id_of(l.name));
     if (idx == 0) {
       ++non_keys_;
