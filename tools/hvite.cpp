@@ -1,13 +1,9 @@
 #include "tools/hvite.h"
 
-#include <atomic>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/error.h"
+#include "htkio/base/ordered_parallel.h"
 #include "htkio/base/files.h"
 #include "htkio/parm/parm.h"
 #include "htkio/base/strings.h"
@@ -33,10 +29,6 @@ std::vector<std::pair<int, std::string>> network_warnings(const Network& net) {
   return w;
 }
 
-uint64_t next_serial() {
-  static std::atomic<uint64_t> n{0};
-  return ++n;
-}
 }  // namespace
 
 std::string make_output_name(const std::string& file, const std::string& dir,
@@ -47,7 +39,6 @@ std::string make_output_name(const std::string& file, const std::string& dir,
 }
 
 struct HVite::Impl {
-  uint64_t serial = next_serial();
   HmmSet hs;
   std::unique_ptr<DecoderModels> models;
   Dictionary dict;
@@ -115,17 +106,12 @@ std::string HVite::make_label_name(const std::string& file) const {
   return make_output_name(file, opt_.lab_dir, opt_.lab_ext);
 }
 
-FileOutcome HVite::process(const std::string& file) const {
-  FileOutcome out;
-  process_into(file, out);
-  return out;
-}
-
-void HVite::process_into(const std::string& file, FileOutcome& out) const {
+void HVite::process_into(const std::string& file, Workspace& ws, FileOutcome& out) const {
   const bool top = rep_.tracing(T_TOP);
   if (impl_->net) {
     if (top) out.log += strf("File: %s\n", file.c_str());
-    decode(file, *impl_->net, out, opt_.dec.gen_beam, false);
+    const Observations obs = read_data(file);
+    decode(file, obs, recognition_decoder(ws, opt_.dec.gen_beam), opt_.dec.gen_beam, false, out);
     return;
   }
   if (top) out.log += strf("Aligning File: %s\n", file.c_str());
@@ -150,45 +136,53 @@ void HVite::process_into(const std::string& file, FileOutcome& out) const {
   }
   Network net = expand_network(lat, impl_->dict, model_lookup(), impl_->net_opts);
   for (const auto& [code, text] : network_warnings(net)) out.log += rep_.warning_line(code, text);
+  const Observations obs = read_data(file);
+  auto align = [&](double beam, bool restartable) {
+    DecoderOptions dopt = opt_.dec;
+    dopt.gen_beam = beam;
+    Decoder dec(net, *impl_->models, dopt);
+    return decode(file, obs, dec, beam, restartable, out);
+  };
   if (opt_.beam_inc <= 0.0) {
-    decode(file, net, out, opt_.dec.gen_beam, false);
+    align(opt_.dec.gen_beam, false);
     return;
   }
   // -t beam inc limit: retry with wider beams until a token survives.
   double beam = opt_.dec.gen_beam;
-  bool done = decode(file, net, out, beam, true);
+  bool done = align(beam, true);
   beam += opt_.beam_inc;
   while (!done && beam <= opt_.beam_lim - opt_.beam_inc) {
-    done = decode(file, net, out, beam, true);
+    done = align(beam, true);
     beam += opt_.beam_inc;
   }
-  if (!done) decode(file, net, out, beam, false);
+  if (!done) align(beam, false);
 }
 
-// A thread keeps its decoder while the network stays the same, so its token
-// slots and record pools are made once, not once per file. (Only the
-// recognition network lives long enough; the HVite object's serial number
-// tells a new object's network from an old one.) Other networks get a
-// decoder in local.
-Decoder& HVite::decoder_for(const Network& net, double beam,
-                            std::unique_ptr<Decoder>& local) const {
-  DecoderOptions dopt = opt_.dec;
-  dopt.gen_beam = beam;
-  thread_local struct {
-    uint64_t serial = 0;
-    double beam = 0;
-    std::unique_ptr<Decoder> dec;
-  } cached;
-  if (&net != impl_->net.get()) {
-    local = std::make_unique<Decoder>(net, *impl_->models, dopt);
-    return *local;
+// A worker keeps its decoder of the recognition network while the beam
+// stays the same, so its token slots and record pools are made once, not
+// once per file.
+Decoder& HVite::recognition_decoder(Workspace& ws, double beam) const {
+  if (!ws.decoder || ws.beam != beam) {
+    DecoderOptions dopt = opt_.dec;
+    dopt.gen_beam = beam;
+    ws.decoder = std::make_unique<Decoder>(*impl_->net, *impl_->models, dopt);
+    ws.beam = beam;
   }
-  if (!cached.dec || cached.serial != impl_->serial || cached.beam != beam) {
-    cached.dec = std::make_unique<Decoder>(net, *impl_->models, dopt);
-    cached.serial = impl_->serial;
-    cached.beam = beam;
-  }
-  return *cached.dec;
+  return *ws.decoder;
+}
+
+// The file's observations, checked against the models (HTK's ProcessFile).
+Observations HVite::read_data(const std::string& file) const {
+  const DecoderModels& m = *impl_->models;
+  Observations obs = read_observations(file, cfg_);
+  if (plain_kind(obs.kind) != plain_kind(m.parm_kind()))
+    raise(3231, strf("ProcessFile: Incompatible sample kind %s vs %s",
+                     kind_to_string(plain_kind(obs.kind)).c_str(),
+                     kind_to_string(plain_kind(m.parm_kind())).c_str()));
+  if (obs.dim() != m.vec_size())
+    raise(8571, strf("ProcessFile: data in %s has %d values per frame but the models expect %d",
+                     file.c_str(), obs.dim(), m.vec_size()));
+  return obs;
 }
 
 // HTK's -T 1 line for a file: the best path's words and its scores.
@@ -247,21 +241,9 @@ void HVite::set_outputs(const std::string& file, const DecodeResult& res, int64_
   out.label_name = make_label_name(file);
 }
 
-bool HVite::decode(const std::string& file, const Network& net, FileOutcome& out, double beam,
-                   bool restartable) const {
-  const DecoderModels& m = *impl_->models;
+bool HVite::decode(const std::string& file, const Observations& obs, Decoder& dec, double beam,
+                   bool restartable, FileOutcome& out) const {
   const bool top = rep_.tracing(T_TOP);
-  Observations obs = read_observations(file, cfg_);
-  if (plain_kind(obs.kind) != plain_kind(m.parm_kind()))
-    raise(3231, strf("ProcessFile: Incompatible sample kind %s vs %s",
-                     kind_to_string(plain_kind(obs.kind)).c_str(),
-                     kind_to_string(plain_kind(m.parm_kind())).c_str()));
-  if (obs.dim() != m.vec_size())
-    raise(8571, strf("ProcessFile: data in %s has %d values per frame but the models expect %d",
-                     file.c_str(), obs.dim(), m.vec_size()));
-
-  std::unique_ptr<Decoder> local;
-  Decoder& dec = decoder_for(net, beam, local);
   dec.start();
   for (int t = 0; t < obs.frames(); ++t) dec.process(obs.data.row(t).data());
   DecodeResult res = dec.finish(opt_.force_out);
@@ -299,79 +281,31 @@ void HVite::run(const std::vector<std::string>& files) {
   std::unique_ptr<MlfWriter> mlf;
   if (!opt_.out_mlf.empty()) mlf = std::make_unique<MlfWriter>(opt_.out_mlf, impl_->out_labels);
   std::vector<std::pair<std::string, Transcription>> label_files;
+  std::vector<Workspace> spaces(worker_count(files.size(), opt_.threads));
 
-  auto emit = [&](FileOutcome& o) {
-    rep_.print(o.log);
-    rep_.flush();
-    for (const auto& w : o.warnings) err_rep.warning(w.first, w.second);
-    if (o.has_lattice) write_file_atomic(o.lattice_name, o.lattice_text, 3211);
-    if (!o.has_labels) return;
-    if (mlf)
-      mlf->add(o.label_name, o.labels);
-    else
-      label_files.emplace_back(o.label_name, std::move(o.labels));
+  struct Item {
+    const std::string* file = nullptr;
+    FileOutcome out;
   };
-
-  const size_t n = files.size();
-  const int nthreads = std::max(1, std::min<int>(opt_.threads, static_cast<int>(n)));
-  if (nthreads <= 1) {
-    for (const auto& f : files) {
-      FileOutcome o;
-      try {
-        process_into(f, o);
-      } catch (...) {
+  run_in_order<Item>(
+      files.size(), opt_.threads, [&](size_t i, Item& it) { it.file = &files[i]; },
+      [&](int w, Item& it) { process_into(*it.file, spaces[w], it.out); },
+      [&](Item& it) {
+        FileOutcome& o = it.out;
         rep_.print(o.log);
         rep_.flush();
-        throw;
-      }
-      emit(o);
-    }
-  } else {
-    // Workers take files in order; results are emitted in file order.
-    std::vector<FileOutcome> outs(n);
-    std::vector<std::exception_ptr> errs(n);
-    std::vector<char> done(n, 0);
-    std::atomic<size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::mutex mu;
-    std::condition_variable cv;
-    std::vector<std::thread> pool;
-    for (int k = 0; k < nthreads; ++k)
-      pool.emplace_back([&] {
-        for (;;) {
-          if (stop) break;
-          size_t i = next++;
-          if (i >= n) break;
-          try {
-            process_into(files[i], outs[i]);
-          } catch (...) {
-            errs[i] = std::current_exception();
-          }
-          std::lock_guard<std::mutex> lk(mu);
-          done[i] = 1;
-          cv.notify_all();
-        }
-      });
-    std::exception_ptr failure;
-    for (size_t i = 0; i < n && !failure; ++i) {
-      {
-        std::unique_lock<std::mutex> lk(mu);
-        cv.wait(lk, [&] { return done[i] != 0; });
-      }
-      if (errs[i]) {
-        rep_.print(outs[i].log);
+        for (const auto& w : o.warnings) err_rep.warning(w.first, w.second);
+        if (o.has_lattice) write_file_atomic(o.lattice_name, o.lattice_text, 3211);
+        if (!o.has_labels) return;
+        if (mlf)
+          mlf->add(o.label_name, o.labels);
+        else
+          label_files.emplace_back(o.label_name, std::move(o.labels));
+      },
+      [&](Item& it) {  // what the failing file logged before its error
+        rep_.print(it.out.log);
         rep_.flush();
-        failure = errs[i];
-        stop = true;
-        break;
-      }
-      emit(outs[i]);
-      outs[i] = FileOutcome();
-    }
-    stop = true;
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-  }
+      });
   if (mlf) mlf->commit();
   for (const auto& lf : label_files) write_label_file(lf.first, lf.second, impl_->out_labels);
 }

@@ -5,15 +5,16 @@
 // single-threaded run.
 #pragma once
 #include <memory>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "htkio/base/config.h"
-#include "htkio/labels/label.h"
 #include "htkio/base/report.h"
-#include "lattice/decoder/decoder.h"
 #include "htkio/dict/dict.h"
+#include "htkio/labels/label.h"
+#include "htkio/parm/parm.h"
+#include "lattice/decoder/decoder.h"
 #include "lattice/decoder/lattice_file.h"
 #include "lattice/network/network.h"
 
@@ -68,8 +69,6 @@ class HVite {
 
   // Decodes (or aligns) every file and writes the labels. Throws HtkError.
   void run(const std::vector<std::string>& files);
-  // One file, without writing anything (thread safe).
-  FileOutcome process(const std::string& file) const;
 
   const DecoderModels& models() const;
   const Network* network() const;
@@ -77,11 +76,18 @@ class HVite {
   const HViteOptions& options() const { return opt_; }
 
  private:
-  void process_into(const std::string& file, FileOutcome& out) const;
-  // One decoding pass at global beam `beam`; false when no token survived.
-  bool decode(const std::string& file, const Network& net, FileOutcome& out, double beam,
-              bool restartable) const;
-  Decoder& decoder_for(const Network& net, double beam, std::unique_ptr<Decoder>& local) const;
+  // What one worker thread keeps from file to file.
+  struct Workspace {
+    double beam = 0;
+    std::unique_ptr<Decoder> decoder;  // of the recognition network, at `beam`
+  };
+  void process_into(const std::string& file, Workspace& ws, FileOutcome& out) const;
+  Observations read_data(const std::string& file) const;
+  Decoder& recognition_decoder(Workspace& ws, double beam) const;
+  // One decoding pass of obs with dec (made at global beam `beam`); false
+  // when no token survived.
+  bool decode(const std::string& file, const Observations& obs, Decoder& dec, double beam,
+              bool restartable, FileOutcome& out) const;
   std::string summary(const DecodeResult& res) const;
   void set_outputs(const std::string& file, const DecodeResult& res, int64_t period,
                    FileOutcome& out) const;

@@ -229,3 +229,20 @@ TEST(HViteErrors, UnsupportedNetworkSettings) {
     EXPECT_FALSE(d.has_output()) << cfg;
   }
 }
+
+// An output that cannot be written stops HVite cleanly with any thread
+// count: HTK's error and exit code, no crash while workers still run.
+TEST(HViteErrors, UnwritableOutputWithThreadsIsACleanError) {
+  ErrDir d;
+  spit(d.tmp / "test.scp", slurp(golden("htk/test.scp")));
+  for (const char* threads : {"1", "2"}) {
+    RunResult r = d.recognise(std::string("-j ") + threads + " -n 4 5 -z lat -l nodir",
+                              d.tmp / "test.scp");
+    EXPECT_EQ(r.status, 3211 % 256) << threads << r.err;
+    EXPECT_NE(r.err.find("ERROR [+3211]  OpenOutput: Cannot create output file "
+                         "nodir/u1_test_001.lat"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(d.has_output());
+  }
+}
