@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/train/embedded_trainer.h"
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/config.h"
 #include "htkio/base/files.h"
 #include "htkio/labels/label.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
+#include "tools/herest.h"
 
 using namespace ghtk;
 
@@ -201,12 +201,11 @@ int main(int argc, char** argv) {
     HERestOptions o;
     o.prune = {250, 150, 1000, 10.0};
     o.min_examples = 1;
-    o.threads = threads;
-    Reporter quiet("HERest", nullptr, 0);
-    Trainer tr(hs, o, quiet);
+    Reporter quiet("HERest", static_cast<std::FILE*>(nullptr), 0);
+    EmbeddedTrainer tr(hs, o, quiet);
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    tr.accumulate(files, labels, cfg, quiet);
+    accumulate_files(tr, files, labels, cfg, threads, quiet);
     tr.update(quiet);
     const double sec = seconds_since(t0);
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;

@@ -4,7 +4,6 @@
 #include <cstring>
 
 #include "htkio/base/error.h"
-#include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
@@ -138,7 +137,7 @@ uint64_t set_fingerprint(const fb::FlatSet& set, const AccLayout& layout) {
   return h.h;
 }
 
-void AccTotals::save(const std::string& path, uint64_t fingerprint) const {
+std::string AccTotals::format(uint64_t fingerprint) const {
   std::string out(kMagic, sizeof kMagic);
   auto put = [&](const void* p, size_t n) { out.append(static_cast<const char*>(p), n); };
   const uint64_t n_val = val_.size(), n_models = examples_.size();
@@ -150,7 +149,7 @@ void AccTotals::save(const std::string& path, uint64_t fingerprint) const {
   put(&utterances_, 8);
   put(examples_.data(), examples_.size() * 8);
   put(val_.data(), val_.size() * sizeof(__int128));
-  write_file_atomic(path, out);
+  return out;
 }
 
 AccTotals AccTotals::parse(const std::string& data, const std::string& path, uint64_t fingerprint,

@@ -88,11 +88,11 @@ class AccTotals {
   int64_t examples(size_t model) const { return examples_[model]; }
   size_t size() const { return val_.size(); }
 
-  // The -p accumulator file: a header naming the format and a
+  // The -p accumulator file's bytes: a header naming the format and a
   // fingerprint of the model set (so files of another set are refused),
-  // then the totals. Written atomically.
-  void save(const std::string& path, uint64_t fingerprint) const;
-  // The contents of a file written by save() (read from path); throws
+  // then the totals.
+  std::string format(uint64_t fingerprint) const;
+  // The totals in the bytes of such a file (read from path); throws
   // HtkError 7350 naming the file when it is not an accumulator file,
   // 7351 when it belongs to another model set (fingerprint or size differ).
   static AccTotals parse(const std::string& data, const std::string& path, uint64_t fingerprint,

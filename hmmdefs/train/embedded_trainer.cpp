@@ -1,26 +1,38 @@
 #include "hmmdefs/train/embedded_trainer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <condition_variable>
-#include <cstdio>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <unordered_map>
 
 #include "hmmdefs/model/likelihood.h"
-#include "htkio/base/files.h"
 #include "htkio/base/config.h"
 #include "htkio/base/error.h"
 #include "htkio/labels/label.h"
-#include "htkio/parm/parm.h"
 #include "htkio/parm/parmkind.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
+
+HERestOptions HERestOptions::from_config(const Config& cfg) {
+  HERestOptions opt;
+  for (const char* mod : {"HFWDBKWD", "HFB"}) {  // HFB's configuration, as HTK reads it
+    if (auto v = cfg.get_float(mod, "PRUNEINIT")) opt.prune.init = *v;
+    if (auto v = cfg.get_float(mod, "PRUNEINC")) opt.prune.inc = *v;
+    if (auto v = cfg.get_float(mod, "PRUNELIM")) opt.prune.limit = *v;
+    if (auto v = cfg.get_float(mod, "MINFORPROB")) opt.prune.min_frwd = *v;
+  }
+  if (auto f = cfg.get_string("HEREST", "ACCFORMAT")) {
+    const std::string v = to_upper(*f);
+    if (v != "HTK" && v != "EXACT") raise(2319, "HERest: ACCFORMAT must be HTK or EXACT, not " + *f);
+    opt.htk_acc_files = v == "HTK";
+  }
+  opt.acc_format.binary = cfg.bool_or("HTRAIN", "BINARYACCFORMAT", true);
+  opt.acc_format.totals_binary = cfg.bool_or("HEREST", "BINARYACCFORMAT", true);
+  opt.acc_format.natural_write = cfg.bool_or("HTRAIN", "NATURALWRITEORDER", false);
+  opt.acc_format.natural_read = cfg.bool_or("HTRAIN", "NATURALREADORDER", false);
+  return opt;
+}
 
 fb::UpdateFlags parse_update_flags(const std::string& letters) {
   fb::UpdateFlags f{false, false, false, false};
@@ -39,7 +51,7 @@ fb::UpdateFlags parse_update_flags(const std::string& letters) {
 }
 
 // Which HmmSet object each flat index stands for.
-struct Trainer::Binding {
+struct EmbeddedTrainer::Binding {
   std::vector<HmmDef*> models;
   std::vector<TransMat*> trans;
   std::vector<StateInfo*> states;
@@ -63,7 +75,7 @@ int intern(std::unordered_map<const T*, int>& map, std::vector<T*>& list, T* p) 
 
 }  // namespace
 
-Trainer::Trainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
+EmbeddedTrainer::EmbeddedTrainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
     : hs_(hs), opts_(options), bind_(std::make_unique<Binding>()) {
   Binding& b = *bind_;
   if (hs.kind == HSetKind::Tied || hs.kind == HSetKind::Discrete)
@@ -142,205 +154,63 @@ Trainer::Trainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
   fingerprint_ = set_fingerprint(flat_, layout_);
 }
 
-Trainer::~Trainer() = default;
+EmbeddedTrainer::~EmbeddedTrainer() = default;
 
-namespace {
+EmbeddedTrainer::Workspace::Workspace(const fb::FlatSet& set, const AccLayout& layout,
+                                     const HERestOptions& o, size_t n_models)
+    : fb(set, o.prune, o.update), utt(layout), totals(layout, n_models) {}
 
-// One thread's tools.
-struct Worker {
-  Worker(const fb::FlatSet& set, const AccLayout& layout, const HERestOptions& o, size_t n_models)
-      : fb(set, o.prune, o.update), utt(layout), totals(layout, n_models) {}
-  fb::ForwardBackward fb;
-  UttAccum utt;
-  AccTotals totals;
-};
-
-// What an utterance printed, and how it ended, kept until its turn to be
-// printed so output is in file order.
-struct Slot {
-  std::string text;
-  bool done = false;
-  bool skipped = false;
-  std::exception_ptr error;
-};
-
-// A Reporter whose output goes to a string (one utterance's lines).
-class BufferReporter {
- public:
-  BufferReporter(std::string tool, int trace) : tool_(std::move(tool)), trace_(trace) { open(); }
-  ~BufferReporter() {
-    close();
-    std::free(buf_);
-  }
-  Reporter& rep() { return *rep_; }
-  std::string take() {
-    close();
-    std::string s(buf_ ? buf_ : "", len_);
-    std::free(buf_);
-    open();
-    return s;
-  }
-
- private:
-  void open() {
-    buf_ = nullptr;
-    len_ = 0;
-    fp_ = open_memstream(&buf_, &len_);
-    rep_ = std::make_unique<Reporter>(tool_, fp_, trace_);
-  }
-  void close() {
-    rep_.reset();
-    if (fp_) std::fclose(fp_);
-    fp_ = nullptr;
-  }
-  std::string tool_;
-  int trace_;
-  char* buf_ = nullptr;
-  size_t len_ = 0;
-  std::FILE* fp_ = nullptr;
-  std::unique_ptr<Reporter> rep_;
-};
-
-}  // namespace
-
-int Trainer::accumulate(const std::vector<std::string>& files, const LabelStore& labels,
-                        const Config& cfg, Reporter& rep) {
-  const Binding& b = *bind_;
-  const size_t n = files.size();
-  std::vector<Slot> slots(n);
-  std::mutex mu;
-  size_t printed = 0;
-  size_t next = 0;  // guarded by take_mu
-  std::mutex take_mu;
-  std::atomic<bool> stop{false};
-  const ParmKind kind_mask = static_cast<ParmKind>(~(HASCOMPX | HASCRCC));
-
-  // Processes utterance i with worker w; returns false when it was skipped.
-  auto process = [&](Worker& w, size_t i, const Transcription& tr, Reporter& r) -> bool {
-    const std::string& file = files[i];
-    std::vector<int> seq;
-    if (!tr.alternatives.empty()) {
-      for (const Label& l : tr.alternatives.front().labels) {
-        const HmmDef* h = hs_.find_logical(l.name);
-        if (!h) raise(7321, strf("CreateInsts: Unknown label %s", l.name.c_str()));
-        seq.push_back(b.model_index.at(h));
-      }
-    }
-    if (seq.empty()) {
-      r.warning(7325, strf("LoadUtterance: No labels in file %s",
-                           labels.label_name_for(file).c_str()));
-      return false;
-    }
-    const Observations obs = read_observations(file, cfg);
-    if (obs.dim() != hs_.opts.vec_size)
-      raise(7350, strf("CheckData: Vector size in %s[%d] is incompatible with hset [%d]",
-                       file.c_str(), obs.dim(), hs_.opts.vec_size));
-    if ((obs.kind & kind_mask) != (hs_.opts.parm_kind & kind_mask))
-      raise(7350, strf("CheckData: Parameterisation in %s is incompatible with hset",
-                       file.c_str()));
-    if (!w.fb.run(seq, obs.data.data(), obs.frames(), w.utt, r, file)) return false;
-    w.totals.add(w.utt);
-    return true;
-  };
-
-  auto flush_ready = [&]() {  // with mu held
-    while (printed < n && slots[printed].done && !slots[printed].error) {
-      rep.print(slots[printed].text);
-      slots[printed].text.clear();
-      ++printed;
-    }
-    rep.flush();
-  };
-
-  auto run_worker = [&](Worker& w) {
-    BufferReporter br(rep.tool(), rep.trace());
-    for (;;) {
-      if (stop.load()) break;
-      // Utterances are taken, and their transcriptions looked up, in file
-      // order: HTK's MLF search remembers where its last hit was, so the
-      // lookups must run in the order of a sequential run.
-      size_t i;
-      Transcription tr;
-      std::exception_ptr label_error;
-      {
-        std::lock_guard<std::mutex> lock(take_mu);
-        i = next++;
-        if (i >= n) break;
-        try {
-          tr = labels.load_for(files[i]);
-        } catch (...) {
-          label_error = std::current_exception();
-        }
-      }
-      Slot s;
-      try {
-        if (br.rep().tracing(1))
-          br.rep().printf(" Processing Data: %s; Label %s\n", base_name(files[i]).c_str(),
-                          base_name(labels.label_name_for(files[i])).c_str());
-        if (label_error) std::rethrow_exception(label_error);
-        s.skipped = !process(w, i, tr, br.rep());
-      } catch (...) {
-        s.error = std::current_exception();
-        stop.store(true);
-      }
-      s.text = br.take();
-      s.done = true;
-      std::lock_guard<std::mutex> lock(mu);
-      slots[i] = std::move(s);
-      flush_ready();
-    }
-  };
-
-  const int nthreads = std::max(1, std::min<int>(opts_.threads, static_cast<int>(std::max<size_t>(n, 1))));
-  std::vector<std::unique_ptr<Worker>> workers;
-  for (int k = 0; k < nthreads; ++k)
-    workers.push_back(std::make_unique<Worker>(flat_, layout_, opts_, flat_.models.size()));
-  if (nthreads == 1) {
-    run_worker(*workers[0]);
-  } else {
-    std::vector<std::thread> threads;
-    for (int k = 0; k < nthreads; ++k) threads.emplace_back(run_worker, std::ref(*workers[k]));
-    for (auto& t : threads) t.join();
-  }
-  // The first failing utterance in file order decides; what came before
-  // it has been printed.
-  for (size_t i = printed; i < n; ++i) {
-    if (!slots[i].done) continue;
-    if (slots[i].error) {
-      rep.print(slots[i].text);
-      rep.flush();
-      std::rethrow_exception(slots[i].error);
-    }
-  }
-  int skipped = 0;
-  for (const Slot& s : slots) skipped += s.skipped ? 1 : 0;
-  for (auto& w : workers) totals_.add(w->totals);
-  return skipped;
+std::unique_ptr<EmbeddedTrainer::Workspace> EmbeddedTrainer::make_workspace() const {
+  return std::make_unique<Workspace>(flat_, layout_, opts_, flat_.models.size());
 }
 
-HtkAccFormat Trainer::htk_format() const {
+std::vector<int> EmbeddedTrainer::model_sequence(const Transcription& tr) const {
+  std::vector<int> seq;
+  if (tr.alternatives.empty()) return seq;
+  for (const Label& l : tr.alternatives.front().labels) {
+    const HmmDef* h = hs_.find_logical(l.name);
+    if (!h) raise(7321, strf("CreateInsts: Unknown label %s", l.name.c_str()));
+    seq.push_back(bind_->model_index.at(h));
+  }
+  return seq;
+}
+
+bool EmbeddedTrainer::accumulate(Workspace& ws, const std::vector<int>& models,
+                                 const Observations& obs, const std::string& name,
+                                 Reporter& rep) const {
+  const ParmKind kind_mask = static_cast<ParmKind>(~(HASCOMPX | HASCRCC));
+  if (obs.dim() != hs_.opts.vec_size)
+    raise(7350, strf("CheckData: Vector size in %s[%d] is incompatible with hset [%d]",
+                     name.c_str(), obs.dim(), hs_.opts.vec_size));
+  if ((obs.kind & kind_mask) != (hs_.opts.parm_kind & kind_mask))
+    raise(7350, strf("CheckData: Parameterisation in %s is incompatible with hset", name.c_str()));
+  if (!ws.fb.run(models, obs.data.data(), obs.frames(), ws.utt, rep, name)) return false;
+  ws.totals.add(ws.utt);
+  return true;
+}
+
+void EmbeddedTrainer::add_totals(const Workspace& ws) { totals_.add(ws.totals); }
+
+HtkAccFormat EmbeddedTrainer::htk_format() const {
   HtkAccFormat f = opts_.acc_format;
   f.means = opts_.update.means;
   f.vars = opts_.update.vars;
   return f;
 }
 
-void Trainer::save_accs(const std::string& path) const {
-  if (opts_.htk_acc_files)
-    write_file_atomic(path, format_htk_accs(flat_, layout_, totals_, htk_format()), 7111);
-  else
-    totals_.save(path, fingerprint_);
+std::string EmbeddedTrainer::format_accs() const {
+  return opts_.htk_acc_files ? format_htk_accs(flat_, layout_, totals_, htk_format())
+                             : totals_.format(fingerprint_);
 }
 
-void Trainer::add_acc_file(const std::string& path) {
-  const std::string data = read_file(path, 7110, "LoadAccs");
+void EmbeddedTrainer::add_accs(const std::string& data, const std::string& path) {
   if (looks_like_htk_accs(data))
     totals_.add(parse_htk_accs(data, path, flat_, layout_, htk_format()));
   else
     totals_.add(AccTotals::parse(data, path, fingerprint_, layout_.size, flat_.models.size()));
 }
 
-std::string Trainer::format_stats() const {
+std::string EmbeddedTrainer::format_stats() const {
   std::string out;
   for (size_t m = 0; m < flat_.models.size(); ++m) {
     const fb::FlatModel& fm = flat_.models[m];
@@ -353,7 +223,7 @@ std::string Trainer::format_stats() const {
   return out;
 }
 
-void Trainer::update(Reporter& rep) {
+void EmbeddedTrainer::update(Reporter& rep) {
   const Binding& b = *bind_;
   const fb::UpdateFlags& uf = opts_.update;
   std::vector<char> trans_done(flat_.trans.size(), 0), state_done(flat_.states.size(), 0),

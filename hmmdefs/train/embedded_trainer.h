@@ -1,14 +1,16 @@
-// HERest's library side: embedded Baum-Welch re-estimation of a whole HMM
-// set from continuous utterances and their transcriptions.
+// Embedded Baum-Welch re-estimation of a whole HMM set from continuous
+// utterances and their transcriptions (HTK's HERest engine):
 //
-//   Trainer tr(hs, options);
-//   tr.accumulate(data_files, labels, cfg, rep);   // or tr.add_acc_file(...)
-//   tr.write_stats(path);  tr.update(rep);  save_hmm_set(hs, ...)
+//   EmbeddedTrainer tr(hs, options, rep);
+//   auto ws = tr.make_workspace();                 // one per thread
+//   for each utterance: tr.accumulate(*ws, tr.model_sequence(labels), obs, name, rep);
+//   tr.add_totals(*ws);                            // or tr.add_accs(...)
+//   tr.format_stats();  tr.update(rep);  save_hmm_set(hs, ...)
 //
-// Accumulation may run on several threads (utterances are shared out, each
-// thread has its own workspace and totals); totals are exact fixed-point
-// sums (accum.h), so every thread count gives the same bytes, and so do
-// sharded runs merged from -p accumulator files.
+// Utterances may be accumulated on several threads, each with its own
+// workspace; totals are exact fixed-point sums (accumulators.h), so every
+// thread count gives the same bytes, and so do sharded runs merged from -p
+// accumulator files.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -20,11 +22,12 @@
 #include "hmmdefs/train/forward_backward.h"
 #include "hmmdefs/train/flat_set.h"
 #include "hmmdefs/model/hmmset.h"
+#include "htkio/labels/label.h"
+#include "htkio/parm/parm.h"
 
 namespace ghtk {
 
 class Config;
-class LabelStore;
 class Reporter;
 
 struct HERestOptions {
@@ -33,35 +36,56 @@ struct HERestOptions {
   double min_var = 0.0;         // -v (used when there is no varFloor macro)
   double mix_weight_floor = 0;  // -w f, already multiplied by MINMIX
   int min_examples = 3;         // -m
-  int threads = 1;              // -j
   // -p N writes HTK's accumulator file format instead of our exact one
   // (HEREST: ACCFORMAT = HTK); -p 0 reads either.
   bool htk_acc_files = false;
   HtkAccFormat acc_format;      // HTK's binary/text and byte-order settings
+
+  // The configuration's settings: HFWDBKWD/HFB pruning (PRUNEINIT, PRUNEINC,
+  // PRUNELIM, MINFORPROB), HEREST: ACCFORMAT (HTK or EXACT; HtkError 2319
+  // otherwise), HTRAIN/HEREST: BINARYACCFORMAT, HTRAIN: NATURALREADORDER /
+  // NATURALWRITEORDER.
+  static HERestOptions from_config(const Config& cfg);
 };
 
 // Parses HERest's -u letters (t m v w; a s p are HTK's adaptation modes,
 // refused). Throws HtkError 2320 on an unknown letter.
 fb::UpdateFlags parse_update_flags(const std::string& letters);
 
-class Trainer {
+class EmbeddedTrainer {
  public:
   // hs must be loaded; only single-stream, diagonal-covariance continuous
   // systems are supported (HtkError 7399 otherwise).
-  Trainer(HmmSet& hs, const HERestOptions& options, Reporter& rep);
-  ~Trainer();
+  EmbeddedTrainer(HmmSet& hs, const HERestOptions& options, Reporter& rep);
+  ~EmbeddedTrainer();
 
-  // Forward-backward over each data file against its transcription from
-  // labels; adds to the totals. Prints HTK's per-utterance trace lines (at
-  // trace 1) in file order whatever the thread count. Utterances that
-  // cannot be aligned are warned about and skipped. Returns the number
-  // skipped.
-  int accumulate(const std::vector<std::string>& data_files, const LabelStore& labels,
-                 const Config& cfg, Reporter& rep);
-  // -p N: writes the totals; -p 0: adds a file made by save_accs (ours
-  // or HTK's format, told apart by their first bytes).
-  void save_accs(const std::string& path) const;
-  void add_acc_file(const std::string& path);
+  // What one thread uses: the forward-backward buffers, one utterance's
+  // statistics and the thread's totals.
+  struct Workspace {
+    Workspace(const fb::FlatSet& set, const AccLayout& layout, const HERestOptions& o,
+              size_t n_models);
+    fb::ForwardBackward fb;
+    UttAccum utt;
+    AccTotals totals;
+  };
+  std::unique_ptr<Workspace> make_workspace() const;
+  // The physical models of the transcription's first alternative (HTK's
+  // CreateInsts); empty when it has no labels. HtkError 7321 for a label
+  // with no model.
+  std::vector<int> model_sequence(const Transcription& tr) const;
+  // Forward-backward of obs (utterance `name`, checked against the set:
+  // HtkError 7350) through the models; its statistics go to ws.totals.
+  // Prints HTK's per-utterance trace lines on rep. False when no path
+  // survives the beams (HTK skips the utterance).
+  bool accumulate(Workspace& ws, const std::vector<int>& models, const Observations& obs,
+                  const std::string& name, Reporter& rep) const;
+  // Adds a workspace's totals (any order gives the same sums).
+  void add_totals(const Workspace& ws);
+  // The -p N accumulator file (ours, or HTK's with HEREST: ACCFORMAT = HTK).
+  std::string format_accs() const;
+  // -p 0: adds the totals of an accumulator file (ours or HTK's, told apart
+  // by their first bytes) read from path.
+  void add_accs(const std::string& data, const std::string& path);
 
   // The -s statistics file (model number, name, examples, occupation of
   // each emitting state), models in HTK's scan order.

@@ -11,20 +11,32 @@ std::string Reporter::warning_line(int code, const std::string& text) const {
 
 void Reporter::warning(int code, const std::string& text) {
   ++warnings_;
-  if (!out_) return;
-  std::fputs(warning_line(code, text).c_str(), out_);
-  std::fflush(out_);
+  print(warning_line(code, text));
+  flush();
 }
 
 void Reporter::print(const std::string& text) {
-  if (out_) std::fputs(text.c_str(), out_);
+  if (sink_) sink_->append(text);
+  else if (out_) std::fputs(text.c_str(), out_);
 }
 
 void Reporter::printf(const char* fmt, ...) {
-  if (!out_) return;
   va_list ap;
   va_start(ap, fmt);
-  std::vfprintf(out_, fmt, ap);
+  if (sink_) {
+    va_list again;
+    va_copy(again, ap);
+    const int n = std::vsnprintf(nullptr, 0, fmt, again);
+    va_end(again);
+    if (n > 0) {
+      const size_t old = sink_->size();
+      sink_->resize(old + n + 1);
+      std::vsnprintf(&(*sink_)[old], n + 1, fmt, ap);
+      sink_->resize(old + n);
+    }
+  } else if (out_) {
+    std::vfprintf(out_, fmt, ap);
+  }
   va_end(ap);
 }
 

@@ -10,6 +10,10 @@ class Reporter {
  public:
   explicit Reporter(std::string tool, std::FILE* out = stdout, int trace = 0)
       : tool_(std::move(tool)), out_(out), trace_(trace) {}
+  // Output appended to *sink instead: what one file of a threaded loop
+  // prints, kept until its turn comes.
+  Reporter(std::string tool, std::string* sink, int trace)
+      : tool_(std::move(tool)), out_(nullptr), sink_(sink), trace_(trace) {}
 
   const std::string& tool() const { return tool_; }
   int trace() const { return trace_; }
@@ -23,12 +27,15 @@ class Reporter {
   // Plain text to the output stream (trace lines, summaries).
   void print(const std::string& text);
   void printf(const char* fmt, ...) __attribute__((format(printf, 2, 3)));
-  void flush() { std::fflush(out_); }
+  void flush() {
+    if (out_) std::fflush(out_);
+  }
   int warnings() const { return warnings_; }
 
  private:
   std::string tool_;
   std::FILE* out_;
+  std::string* sink_ = nullptr;
   int trace_;
   int warnings_ = 0;
 };
