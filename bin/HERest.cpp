@@ -60,7 +60,7 @@ HERestJob herest_job(Args& a) {
   if (a.has('m')) opt.min_examples = static_cast<int>(a.checked_int('m', 0, 1000));
   if (a.has('j')) job.threads = static_cast<int>(a.checked_int('j', 1, 1024));
   if (a.has('p')) job.parallel = static_cast<int>(a.checked_int('p', 0, 500));
-  job.binary = a.has('B') || cfg.bool_or("HEREST", "SAVEBINARY", MmfConfig::from(cfg).save_binary);
+  job.binary = a.has('B') || cfg.bool_or("HEREST", "SAVEBINARY", MmfConfig::from_config(cfg).save_binary);
 
   if (a.positional().empty()) raise(2319, "HERest: file name of vocabulary list expected");
   if (a.positional().size() < 2) raise(2319, "HERest: data file name expected");

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     if (a.positional().size() < 2) raise(2619, "HHEd: HMM list file name expected");
     if (a.positional().size() > 2) raise(2619, "HHEd: Unexpected extra args on command line");
     if (a.has('z')) raise(2619, "HHEd: -z is not supported");
-    const MmfConfig mcfg = MmfConfig::from(a.config());
+    const MmfConfig mcfg = MmfConfig::from_config(a.config());
     const std::string script = read_file(a.positional()[0], 2610, "DoEdit");
     HmmSet hs;
     hs.allow_tee = true;  // HTK loads these sets with tee models allowed

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   spec.usage_notes = kCommands;
   return run_tool(argc, argv, spec, [](Args& a, Reporter& rep) {
     LabelStore store;
-    LabelOptions lopt = label_options_from(a.config());
+    LabelOptions lopt = LabelOptions::from_config(a.config());
     HLEdOptions eopt;
     std::optional<MlfWriter> mlf;
     std::string mlf_path, new_dir, new_ext = "lab", dict_file, new_labels_file;

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     if (auto m = cfg.get_string("HRESULTS", "SPEAKERMASK")) o.speaker_mask = *m;
     o.max_word_len = static_cast<int>(cfg.int_or("HRESULTS", "MAXWORDLEN", o.max_word_len));
     LabelStore store;
-    LabelOptions lopt = label_options_from(cfg);
+    LabelOptions lopt = LabelOptions::from_config(cfg);
     lopt.strip_triphones = lopt.strip_triphones || cfg.bool_or("HRESULTS", "STRIPCONTEXT", false);
     LabelFormat ref_fmt = lopt.source_format, test_fmt = lopt.source_format;
     bool test_fmt_set = false;

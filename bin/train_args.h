@@ -12,7 +12,7 @@
 namespace ghtk {
 
 inline void setup_labels(const Args& a, LabelStore& labels) {
-  labels.set_options(label_options_from(a.config()));
+  labels.set_options(LabelOptions::from_config(a.config()));
   if (a.has('G')) labels.set_format(a.str('G'));
   for (const OptionValue* i : a.all('I')) labels.add_mlf(i->values[0]);
   if (a.has('L')) labels.set_label_dir(a.str('L'));

@@ -102,7 +102,7 @@ Copier::Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep)
   if (opt_.label_start > 0 && !opt_.label_name.empty())
     raise(1019, "FixOptions: Specify label index or name but not both");
   if (opt_.labels) {
-    label_opts_ = label_options_from(cfg_);
+    label_opts_ = LabelOptions::from_config(cfg_);
     if (!opt_.out_label_format.empty())
       label_opts_.target_format = label_format_from_string(opt_.out_label_format);
     store_ = std::make_unique<LabelStore>();

@@ -96,7 +96,7 @@ void print_header(const HERestJob& job, const HmmSet& hs, const EmbeddedTrainer&
 }
 
 void setup_labels(const HERestJob& job, const Config& cfg, LabelStore& labels) {
-  labels.set_options(label_options_from(cfg));
+  labels.set_options(LabelOptions::from_config(cfg));
   if (!job.label_format.empty()) labels.set_format(job.label_format);
   for (const std::string& m : job.mlfs) labels.add_mlf(m);
   if (!job.label_dir.empty()) labels.set_label_dir(job.label_dir);
@@ -106,7 +106,7 @@ void setup_labels(const HERestJob& job, const Config& cfg, LabelStore& labels) {
 }  // namespace
 
 void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
-  const MmfConfig mcfg = MmfConfig::from(cfg);
+  const MmfConfig mcfg = MmfConfig::from_config(cfg);
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
   for (const std::string& h : job.mmf_files) add_mmf(hs, h);

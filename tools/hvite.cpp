@@ -51,7 +51,7 @@ struct HVite::Impl {
 HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
     : opt_(opt), cfg_(cfg), rep_(rep), impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
-  const MmfConfig mcfg = MmfConfig::from(cfg);
+  const MmfConfig mcfg = MmfConfig::from_config(cfg);
   im.hs.allow_tee = true;  // HVite keeps tee (entry->exit) transitions
   for (const auto& f : opt.mmfs) add_mmf(im.hs, f);
   make_hmm_set(im.hs, opt.hmm_list);
@@ -60,11 +60,11 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   if (rep.tracing(T_TOP))
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
   im.dict = Dictionary::load(opt.dict_file);
-  im.net_opts = network_options_from(cfg);
-  im.out_labels = label_options_from(cfg);
+  im.net_opts = NetworkOptions::from_config(cfg);
+  im.out_labels = LabelOptions::from_config(cfg);
   if (!opt.lab_out_format.empty())
     im.out_labels.target_format = label_format_from_string(opt.lab_out_format);
-  im.labels.set_options(label_options_from(cfg));
+  im.labels.set_options(LabelOptions::from_config(cfg));
   for (const auto& m : opt.mlfs) im.labels.add_mlf(m);
   if (!opt.lab_in_dir.empty()) im.labels.set_label_dir(opt.lab_in_dir);
   im.labels.set_label_ext(opt.lab_in_ext);

@@ -28,7 +28,7 @@ struct MmfConfig {
   std::string orphan_mac_file = "newMacros";  // HMODEL: ORPHANMACFILE
   bool natural_read_order = false;   // NATURALREADORDER (binary MMFs)
   bool natural_write_order = false;  // NATURALWRITEORDER
-  static MmfConfig from(const Config& cfg);
+  static MmfConfig from_config(const Config& cfg);
 };
 
 // Adds an MMF to be loaded (-H); a file already listed is not added twice.

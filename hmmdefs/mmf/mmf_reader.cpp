@@ -12,7 +12,7 @@
 
 namespace ghtk {
 
-MmfConfig MmfConfig::from(const Config& cfg) {
+MmfConfig MmfConfig::from_config(const Config& cfg) {
   MmfConfig c;
   c.check = cfg.bool_or("HMODEL", "CHKHMMDEFS", c.check);
   c.save_binary = cfg.bool_or("HMODEL", "SAVEBINARY", c.save_binary);

@@ -139,7 +139,7 @@ void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name) {
 
 LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where, Reporter& rep) {
   LoadedModel m;
-  m.mcfg = MmfConfig::from(*job.config);
+  m.mcfg = MmfConfig::from_config(*job.config);
   m.hs = load_single_hmm(job.mmf_files, job.model_file, m.mcfg, &rep);
   if (m.hs.kind == HSetKind::Tied || m.hs.kind == HSetKind::Discrete)
     raise(code, strf("%s: only continuous-density models are supported", where));

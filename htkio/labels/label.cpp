@@ -30,7 +30,7 @@ LabelFormat label_format_from_string(const std::string& name) {
   raise(6572, "LOpen: Illegal label file format [" + name + "]");
 }
 
-LabelOptions label_options_from(const Config& config) {
+LabelOptions LabelOptions::from_config(const Config& config) {
   LabelOptions o;
   if (auto s = config.get_string("HLABEL", "SOURCELABEL")) o.source_format = label_format_from_string(*s);
   if (auto s = config.get_string("HLABEL", "TARGETLABEL")) o.target_format = label_format_from_string(*s);

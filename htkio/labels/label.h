@@ -55,9 +55,9 @@ struct LabelOptions {
   bool strip_triphones = false;  // STRIPTRIPHONES: "a-b+c" read as "b"
   char label_quote = 0;     // LABELSQUOTE: quote for written names (0 = HTK's rule)
   double time_scale = 1.0;  // HTKLABELTIMESCALE: HTK-format times are multiplied on reading
+  // Reads the HLABEL entries of a configuration.
+  static LabelOptions from_config(const Config& config);
 };
-// Reads the HLABEL entries of a configuration.
-LabelOptions label_options_from(const Config& config);
 
 // Parses one label file's text. origin names it in errors; first_line is
 // the line number of the text's first line in that file (for MLF entries).

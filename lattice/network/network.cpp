@@ -260,7 +260,7 @@ class Builder {
 
 }  // namespace
 
-NetworkOptions network_options_from(const Config& cfg) {
+NetworkOptions NetworkOptions::from_config(const Config& cfg) {
   NetworkOptions o;
   o.remove_duplicate_prons = cfg.bool_or("HNET", "REMDUPPRON", true);
   o.factor_lm = cfg.bool_or("HNET", "FACTORLM", false);

@@ -70,11 +70,11 @@ struct NetworkOptions {
   // HNET: ADDSILPHONES: units stripped from the end of a pronunciation,
   // and units added to it (one variant each; "" adds nothing).
   std::vector<std::string> strip_units, add_units;
+  // Reads them from cfg. HNET settings that would change the network in
+  // ways not implemented here (FORCECXTEXP, ALLOWXWRDEXP set) are HtkError
+  // 8230 rather than being ignored.
+  static NetworkOptions from_config(const Config& cfg);
 };
-// Reads them from cfg. HNET settings that would change the network in ways
-// not implemented here (FORCECXTEXP, ALLOWXWRDEXP set) are HtkError 8230
-// rather than being ignored.
-NetworkOptions network_options_from(const Config& cfg);
 
 // Expands lat with dict. Errors as HTK: a word missing from the dictionary
 // (8251 "ReadLattice: Word X not in dict"), a unit without a model (8231

@@ -154,7 +154,7 @@ TEST(Label, TransLevKeepsOneLevelSpanningItsLabels) {
 TEST(Label, TransAltStripAndTimeScale) {
   Config c;
   c.load_text("TRANSLEV=2\nTRANSALT=2\nSTRIPTRIPHONES=T\nHTKLABELTIMESCALE=2.5\n", "cfg");
-  LabelOptions o = label_options_from(c);
+  LabelOptions o = LabelOptions::from_config(c);
   Transcription t = parse_label_text("x\n///\n1 2 a-b+c 3 q-r\n3 4 d+e\n///\nz\n", "alt.lab", o);
   EXPECT_EQ(format_label_text(t, o), "1 4 r\n");
 }
