@@ -2,8 +2,7 @@
 // and variance floor macros (HTK 3.4.1 compatible).
 #include "bin/train_args.h"
 #include "htkio/base/error.h"
-#include "hmmdefs/train/global_stats.h"
-#include "hmmdefs/train/cepstral_norm.h"
+#include "tools/hcompv.h"
 
 using namespace ghtk;
 

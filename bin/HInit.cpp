@@ -1,7 +1,7 @@
 // HInit: initialise one HMM from labelled segments by uniform segmentation
 // and Viterbi segmental k-means (HTK 3.4.1 compatible).
 #include "bin/train_args.h"
-#include "hmmdefs/train/segmental_kmeans.h"
+#include "tools/hinit.h"
 
 using namespace ghtk;
 

@@ -1,7 +1,7 @@
 // HRest: Baum-Welch re-estimation of one HMM on its labelled segments
 // (HTK 3.4.1 compatible).
 #include "bin/train_args.h"
-#include "hmmdefs/train/segment_baum_welch.h"
+#include "tools/hrest.h"
 
 using namespace ghtk;
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/train/segment_training.h"
+#include "tools/segment_trainer.h"
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
 #include "htkio/labels/label.h"

@@ -222,4 +222,11 @@ const char* dur_kind_name(DurKind k) {
   return names[static_cast<int>(k)];
 }
 
+void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name) {
+  const std::string old = hmm.name;
+  for (char type : {'h', 'l'})
+    if (MacroEntry* m = hs.find_macro(type, old)) hs.rename_macro(*m, name);
+  hmm.name = name;
+}
+
 }  // namespace ghtk

@@ -236,4 +236,9 @@ class HmmSet {
 const char* cov_kind_name(CovKind k);
 const char* dur_kind_name(DurKind k);
 
+// HInit/HCompV -o: the model (and its logical name) takes a new name,
+// which also names its output file.
+void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name);
+
+
 }  // namespace ghtk

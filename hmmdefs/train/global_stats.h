@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/train/segment_training.h"
-#include "htkio/base/report.h"
+#include "hmmdefs/model/hmmset.h"
 
 namespace ghtk {
 
@@ -39,12 +38,22 @@ class GlobalStats {
 std::string format_var_floors(const std::vector<float>& var, const std::vector<int>& swidth,
                               float scale);
 
-struct HCompVJob : TrainJob {
-  bool update_means = false;            // -m
-  float min_var = 0.0f;                 // -v
-  float floor_scale = 0.0f;             // -f (0: no vFloors file)
+// The global statistics of a model's data, one GlobalStats per stream of
+// its set (full covariance for a stream with any FULLC Gaussian).
+class StreamStats {
+ public:
+  StreamStats(const HmmSet& hs, const HmmDef& hmm);
+  // One observation vector (every stream).
+  void add(const float* frame);
+  long count() const { return stats_.front().count(); }
+  // Copies the mean (with update_means) and covariance into every Gaussian
+  // of hmm and fixes their gConsts, as HCompV. Returns the variances the
+  // vFloors macros scale, stream after stream.
+  std::vector<float> apply(HmmDef& hmm, bool update_means, float min_var) const;
+
+ private:
+  std::vector<int> swidth_, offset_;
+  std::vector<GlobalStats> stats_;
 };
-// The whole tool, as HCompV's main (without -c/-k cepstral normalisation).
-void run_hcompv(const HCompVJob& job, Reporter& rep);
 
 }  // namespace ghtk

@@ -13,7 +13,7 @@
 
 #include "hmmdefs/train/segment_training.h"
 #include "hmmdefs/model/hmmset.h"
-#include "hmmdefs/train/segments.h"
+#include "hmmdefs/train/segment_store.h"
 #include "htkio/base/report.h"
 
 namespace ghtk {
@@ -34,11 +34,5 @@ struct HRestOptions {
 // weight floor too large, 2226 no usable example, 2290 weight above 1.
 void hrest_estimate(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HRestOptions& o,
                     Reporter& rep);
-
-struct HRestJob : TrainJob {
-  HRestOptions opt;
-};
-// The whole tool, as HRest's main. Nothing is written unless it succeeds.
-void run_hrest(const HRestJob& job, Reporter& rep);
 
 }  // namespace ghtk

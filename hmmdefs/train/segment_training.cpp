@@ -52,32 +52,6 @@ std::unordered_map<const void*, int> variance_uses(const HmmSet& hs) {
   return uses;
 }
 
-std::string hmm_profile(const HmmSet& hs, const HmmDef& hmm) {
-  const int N = hmm.num_states;
-  // A state written inline is used by no macro reference (HTK nUse 0).
-  std::unordered_map<const StateInfo*, int> state_uses;
-  for (const HmmDef* h : hs.physical_hmms())
-    for (int i = 1; i + 1 < h->num_states; ++i)
-      if (!h->state(i).macro.empty()) ++state_uses[&h->state(i)];
-  std::string out = " States   : ";
-  for (int i = 2; i < N; ++i) out += strf("%3d", i);
-  out += " (width)\n";
-  for (int s = 1; s <= hs.opts.num_streams(); ++s) {
-    out += strf(" Mixes  s%d: ", s);
-    for (int i = 1; i + 1 < N; ++i) out += strf("%3d", hmm.state(i).streams[s - 1].num_mix());
-    out += strf(" ( %2d  )\n", hs.opts.swidth[s - 1]);
-    out += " Num Using: ";
-    for (int i = 1; i + 1 < N; ++i) {
-      auto it = state_uses.find(&hmm.state(i));
-      out += strf("%3d", it == state_uses.end() ? 0 : it->second);
-    }
-    out += "\n";
-  }
-  out += strf(" Parm Kind:  %s\n", kind_to_string(hs.opts.parm_kind).c_str());
-  out += strf(" Number of owners = %d\n", hmm.nuse > 0 ? hmm.nuse : 1);
-  return out;
-}
-
 ModelAccs::ModelAccs(HmmDef& hmm, const std::vector<int>& swidth) {
   const int N = hmm.num_states;
   for (int j = 1; j + 1 < N; ++j)
@@ -128,35 +102,6 @@ void set_transitions(TransMat& tr, const ModelAccs& acc, int zero_code, const ch
       row[k] = x < MINLARG ? float(LZERO) : float(std::log(double(x)));
     }
   }
-}
-
-void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name) {
-  const std::string old = hmm.name;
-  for (char type : {'h', 'l'})
-    if (MacroEntry* m = hs.find_macro(type, old)) hs.rename_macro(*m, name);
-  hmm.name = name;
-}
-
-LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where, Reporter& rep) {
-  LoadedModel m;
-  m.mcfg = MmfConfig::from_config(*job.config);
-  m.hs = load_single_hmm(job.mmf_files, job.model_file, m.mcfg, &rep);
-  if (m.hs.kind == HSetKind::Tied || m.hs.kind == HSetKind::Discrete)
-    raise(code, strf("%s: only continuous-density models are supported", where));
-  m.hmm = m.hs.find_physical(strip_extension(base_name(job.model_file)));
-  if (!m.hmm) raise(code, strf("%s: cannot find hmm %s in hset", where, job.model_file.c_str()));
-  require_diag_or_full(*m.hmm, code, where);
-  return m;
-}
-
-void load_job_segments(const TrainJob& job, const HmmSet& hs, int code, int min_len,
-                       SegmentStore& store) {
-  const SegmentSource src{job.config, job.labels, job.label};
-  const DataCheck check{hs.opts.parm_kind, hs.opts.vec_size, job.model_file, code, false};
-  for (const std::string& f : job.data_files)
-    visit_segments(
-        f, src, check, [&](const SegmentSpan& sp) { return sp.length() >= min_len; },
-        [&](const float* rows, int n) { store.add(rows, n); });
 }
 
 }  // namespace ghtk

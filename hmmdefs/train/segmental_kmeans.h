@@ -12,7 +12,7 @@
 #include "hmmdefs/train/linear_cluster.h"
 #include "hmmdefs/train/segment_training.h"
 #include "hmmdefs/model/hmmset.h"
-#include "hmmdefs/train/segments.h"
+#include "hmmdefs/train/segment_store.h"
 #include "htkio/base/report.h"
 
 namespace ghtk {
@@ -34,13 +34,5 @@ struct HInitOptions {
 // 7120 clustering failure.
 void hinit_estimate(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HInitOptions& o,
                     Reporter& rep);
-
-// The whole tool, as HInit's main: load the prototype (and -H macro
-// files), load the segments, estimate, rename (-o), save into out_dir
-// (the -H files too). Nothing is written unless everything succeeds.
-struct HInitJob : TrainJob {
-  HInitOptions opt;
-};
-void run_hinit(const HInitJob& job, Reporter& rep);
 
 }  // namespace ghtk

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "hmmdefs/model/hmmset.h"
-#include "hmmdefs/train/segments.h"
+#include "hmmdefs/train/segment_store.h"
 
 namespace ghtk {
 

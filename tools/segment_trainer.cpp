@@ -1,29 +1,13 @@
-#include "hmmdefs/train/segments.h"
+#include "tools/segment_trainer.h"
 
-#include <algorithm>
+#include <unordered_map>
 
+#include "hmmdefs/train/segment_outp.h"
 #include "htkio/base/error.h"
-#include "htkio/parm/parm.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parm.h"
 
 namespace ghtk {
-
-void SegmentStore::add(const float* rows, int frames) {
-  data_.insert(data_.end(), rows, rows + size_t(frames) * dim_);
-  offset_.push_back(offset_.back() + frames);
-}
-
-int SegmentStore::max_length() const {
-  int m = 0;
-  for (int i = 0; i < count(); ++i) m = std::max(m, length(i));
-  return m;
-}
-
-int SegmentStore::min_length() const {
-  int m = count() ? length(0) : 0;
-  for (int i = 1; i < count(); ++i) m = std::min(m, length(i));
-  return m;
-}
 
 namespace {
 
@@ -83,6 +67,54 @@ int visit_segments(const std::string& data_file, const SegmentSource& src,
     visited += sp.length();
   }
   return visited;
+}
+
+LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where, Reporter& rep) {
+  LoadedModel m;
+  m.mcfg = MmfConfig::from_config(*job.config);
+  m.hs = load_single_hmm(job.mmf_files, job.model_file, m.mcfg, &rep);
+  if (m.hs.kind == HSetKind::Tied || m.hs.kind == HSetKind::Discrete)
+    raise(code, strf("%s: only continuous-density models are supported", where));
+  m.hmm = m.hs.find_physical(strip_extension(base_name(job.model_file)));
+  if (!m.hmm) raise(code, strf("%s: cannot find hmm %s in hset", where, job.model_file.c_str()));
+  require_diag_or_full(*m.hmm, code, where);
+  return m;
+}
+
+void load_job_segments(const TrainJob& job, const HmmSet& hs, int code, int min_len,
+                       SegmentStore& store) {
+  const SegmentSource src{job.config, job.labels, job.label};
+  const DataCheck check{hs.opts.parm_kind, hs.opts.vec_size, job.model_file, code, false};
+  for (const std::string& f : job.data_files)
+    visit_segments(
+        f, src, check, [&](const SegmentSpan& sp) { return sp.length() >= min_len; },
+        [&](const float* rows, int n) { store.add(rows, n); });
+}
+
+std::string hmm_profile(const HmmSet& hs, const HmmDef& hmm) {
+  const int N = hmm.num_states;
+  // A state written inline is used by no macro reference (HTK nUse 0).
+  std::unordered_map<const StateInfo*, int> state_uses;
+  for (const HmmDef* h : hs.physical_hmms())
+    for (int i = 1; i + 1 < h->num_states; ++i)
+      if (!h->state(i).macro.empty()) ++state_uses[&h->state(i)];
+  std::string out = " States   : ";
+  for (int i = 2; i < N; ++i) out += strf("%3d", i);
+  out += " (width)\n";
+  for (int s = 1; s <= hs.opts.num_streams(); ++s) {
+    out += strf(" Mixes  s%d: ", s);
+    for (int i = 1; i + 1 < N; ++i) out += strf("%3d", hmm.state(i).streams[s - 1].num_mix());
+    out += strf(" ( %2d  )\n", hs.opts.swidth[s - 1]);
+    out += " Num Using: ";
+    for (int i = 1; i + 1 < N; ++i) {
+      auto it = state_uses.find(&hmm.state(i));
+      out += strf("%3d", it == state_uses.end() ? 0 : it->second);
+    }
+    out += "\n";
+  }
+  out += strf(" Parm Kind:  %s\n", kind_to_string(hs.opts.parm_kind).c_str());
+  out += strf(" Number of owners = %d\n", hmm.nuse > 0 ? hmm.nuse : 1);
+  return out;
 }
 
 }  // namespace ghtk
