@@ -1,13 +1,11 @@
 // HBuild: build a word network from a word list (word loop), a back-off
 // bigram (-n), a matrix bigram (-m) or a word-pair grammar (-w), or flatten
 // a multi-level lattice (-x).
+#include <utility>
+
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
-#include "lattice/wordnet/word_loop.h"
-#include "lattice/wordnet/bigram_net.h"
-#include "lattice/wordnet/matrix_bigram.h"
-#include "lattice/wordnet/word_pair_grammar.h"
-#include "lattice/wordnet/net_queries.h"
+#include "tools/hbuild.h"
 
 using namespace ghtk;
 
@@ -30,61 +28,22 @@ int main(int argc, char** argv) {
     if (kinds > 1) raise(3019, "HBuild: Can only specifiy one of -m, -n, -w, -x");
     if (a.positional().size() < 1) raise(3019, "HBuild: Word List file name expected");
     if (a.positional().size() < 2) raise(3019, "HBuild: output lattice file name expected");
-    Dictionary words;
-    try {
-      words = Dictionary::load(a.positional()[0]);
-    } catch (HtkError& e) {
-      e.wrap(3013, "HBuild: ReadDict failed");
-      throw;
-    }
-    Lattice lat;
-    if (a.has('x')) {
-      Lattice in;
-      try {
-        in = read_slf(a.str('x'));
-      } catch (HtkError& e) {
-        e.wrap(3010, "LoadLattice : ReadLattice failed");
-        throw;
+    HBuildJob job;
+    job.word_list = a.positional()[0];
+    job.lattice_file = a.positional()[1];
+    for (auto [letter, source] : {std::pair{'x', HBuildJob::Source::Lattice},
+                                  std::pair{'m', HBuildJob::Source::MatrixBigram},
+                                  std::pair{'n', HBuildJob::Source::BackoffBigram},
+                                  std::pair{'w', HBuildJob::Source::WordPair}})
+      if (a.has(letter)) {
+        job.source = source;
+        job.source_file = a.str(letter);
       }
-      for (const auto& w : network_words(in))
-        if (!words.find(w)) raise(8251, "ReadLattice: Word " + w + " not in dict");
-      lat = expand_sublattices(in);
-    } else if (a.has('m')) {
-      if (a.trace() & 1) r.printf("Reading bigram from file %s\n", a.str('m').c_str());
-      MatrixBigram bg = read_matrix_bigram(a.str('m'), r);
-      if (a.trace() & 1) r.printf("Converting matrix bigram -> lattice\n");
-      std::optional<std::string> zap;
-      if (a.has('z')) zap = a.has('u') ? a.str('u') : std::string("!NULL");
-      lat = build_matrix_bigram(bg, words, a.has('s') ? a.str('s', 0) : "!ENTER",
-                                a.has('s') ? a.str('s', 1) : "!EXIT", zap);
-    } else if (a.has('n')) {
-      if (a.trace() & 1) r.printf("Reading bigram from file %s\n", a.str('n').c_str());
-      BigramNetOptions o;
-      if (a.has('s')) {
-        o.enter = a.str('s', 0);
-        o.exit = a.str('s', 1);
-      }
-      if (a.has('z')) o.zap_unknown = a.has('u') ? a.str('u') : std::string("!NULL");
-      BackoffBigram lm = read_arpa_bigram(a.str('n'));
-      if (a.trace() & 1) r.printf("Converting back-off bigram -> lattice\n");
-      lat = build_backoff_bigram(lm, words, o);
-    } else {
-      std::optional<std::pair<std::string, std::string>> bracket;
-      if (a.has('t')) bracket = std::make_pair(a.str('t', 0), a.str('t', 1));
-      if (a.has('w')) {
-        if (a.trace()) r.printf("Loading word-pair grammar %s\n", a.str('w').c_str());
-        WordPairGrammar g = read_word_pair(a.str('w'), words);
-        if (a.trace() & 1) r.printf("Word-pair grammar %s loaded\n", a.str('w').c_str());
-        lat = build_word_pair(g, bracket);
-      } else {
-        lat = build_word_loop(words, bracket);
-      }
-    }
-    SlfWriteOptions w;
-    w.lm = true;
-    w.binary = a.has('b');
-    if (a.trace() & 1) r.printf("Saving lattice to file %s\n", a.positional()[1].c_str());
-    write_slf(a.positional()[1], lat, w);
+    if (a.has('s')) job.start_end = std::make_pair(a.str('s', 0), a.str('s', 1));
+    if (a.has('t')) job.bracket = std::make_pair(a.str('t', 0), a.str('t', 1));
+    if (a.has('z')) job.zap_unknown = a.has('u') ? a.str('u') : std::string("!NULL");
+    job.binary = a.has('b');
+    run_hbuild(job, r);
     return 0;
   });
 }

@@ -4,9 +4,8 @@
 
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
-#include "htkio/labels/label.h"
 #include "htkio/base/strings.h"
-#include "transcription/scoring/scorer.h"
+#include "tools/hresults.h"
 
 using namespace ghtk;
 
@@ -60,7 +59,8 @@ int main(int argc, char** argv) {
   };
   return run_tool(argc, argv, spec, [](Args& a, Reporter& rep) {
     const Config& cfg = a.config();
-    HResultsOptions o;
+    HResultsJob job;
+    HResultsOptions& o = job.scoring;
     o.ref_level = static_cast<int>(cfg.int_or("HRESULTS", "REFLEVEL", 0));
     o.test_level = static_cast<int>(cfg.int_or("HRESULTS", "TESTLEVEL", 0));
     o.ignore_case = cfg.bool_or("HRESULTS", "IGNORECASE", false);
@@ -69,13 +69,11 @@ int main(int argc, char** argv) {
     o.unit_label = cfg.string_or("HRESULTS", "PHONELABEL", o.unit_label);
     if (auto m = cfg.get_string("HRESULTS", "SPEAKERMASK")) o.speaker_mask = *m;
     o.max_word_len = static_cast<int>(cfg.int_or("HRESULTS", "MAXWORDLEN", o.max_word_len));
-    LabelStore store;
-    LabelOptions lopt = LabelOptions::from_config(cfg);
+    LabelOptions& lopt = job.labels;
+    lopt = LabelOptions::from_config(cfg);
     lopt.strip_triphones = lopt.strip_triphones || cfg.bool_or("HRESULTS", "STRIPCONTEXT", false);
-    LabelFormat ref_fmt = lopt.source_format, test_fmt = lopt.source_format;
+    job.ref_format = job.test_format = lopt.source_format;
     bool test_fmt_set = false;
-    long file_limit = INT_MAX;
-    std::string ref_id, lab_dir;
     for (const auto& opt : a.options()) {
       const auto& v = opt.values;
       switch (opt.letter) {
@@ -86,12 +84,12 @@ int main(int argc, char** argv) {
         case 'e': o.equivalences.emplace_back(v[0], v[1]); break;
         case 'f': o.full = true; break;
         case 'g':
-          test_fmt = label_format_from_string(v[0]);
+          job.test_format = label_format_from_string(v[0]);
           test_fmt_set = true;
           break;
         case 'h': o.nist_format = true; break;
         case 'j':
-        case 'm': file_limit = checked_int(opt, 1, INT_MAX); break;
+        case 'm': job.file_limit = checked_int(opt, 1, INT_MAX); break;
         case 'k':
           if (v[0].find('%') == std::string::npos)
             raise(3319, "HResults: Speaker mask missing speaker");
@@ -105,52 +103,23 @@ int main(int argc, char** argv) {
         case 'w': o.word_spot = true; break;
         case 'z': o.null_name = v[0]; break;
         case 'G':
-          ref_fmt = label_format_from_string(v[0]);
-          if (!test_fmt_set) test_fmt = ref_fmt;
+          job.ref_format = label_format_from_string(v[0]);
+          if (!test_fmt_set) job.test_format = job.ref_format;
           break;
-        case 'I':
-          store.add_mlf(v[0]);
-          ref_id = v[0];
-          break;
-        case 'L':
-          lab_dir = v[0];
-          store.set_label_dir(v[0]);
-          break;
-        case 'X': store.set_label_ext(v[0]); break;
+        case 'I': job.mlfs.push_back(v[0]); break;
+        case 'L': job.label_dir = v[0]; break;
+        case 'X': job.label_ext = v[0]; break;
         default: break;
       }
     }
-    store.set_options(lopt);
     if (o.word_spot && (o.phone_stats || o.nist_align || o.nist_format || o.aligned ||
                         o.speaker_mask))
       rep.warning(3319, "HResults: Trying to use rec options in word spotting mode");
     const auto& pos = a.positional();
     if (pos.empty()) raise(3319, "HResults: Label Id List File expected");
-    ResultsScorer scorer(o, read_label_list(pos[0]), rep);
-    scorer.set_ref_id(ref_id.empty() ? lab_dir : ref_id);
-    long count = 0;
-    auto match = [&](const std::string& rec) {
-      std::string lab = store.label_name_for(rec);
-      Transcription hyp = store.load(rec, test_fmt);
-      scorer.match(rec, lab, hyp, store.load(lab, ref_fmt));
-      ++count;
-    };
-    for (size_t k = 1; k < pos.size() && count < file_limit; ++k) {
-      if (pos[k].size() > 1 && pos[k][0] == '-' && !parse_double(pos[k]))
-        raise(3319, "HResults: recognition output file name expected");
-      scorer.add_rec_id(pos[k]);
-      if (is_mlf_file(pos[k])) {
-        size_t idx = store.num_mlfs();
-        store.add_mlf(pos[k]);
-        for (const std::string& p : store.entry_patterns(idx)) {
-          match(p);
-          if (count >= file_limit) break;
-        }
-      } else {
-        match(pos[k]);
-      }
-    }
-    scorer.finish(static_cast<int>(count), count >= file_limit);
+    job.label_list = pos[0];
+    job.rec_files.assign(pos.begin() + 1, pos.end());
+    run_hresults(job, rep);
     return 0;
   });
 }

@@ -1,10 +1,9 @@
 // HSGen: generate random sentences from a word network.
-#include <cstdio>
 #include <ctime>
 
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
-#include "lattice/wordnet/sentence_gen.h"
+#include "tools/hsgen.h"
 
 using namespace ghtk;
 
@@ -19,7 +18,8 @@ int main(int argc, char** argv) {
                  standard_option('T')},
                 3419, ""};
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
-    HSGenOptions opt;
+    HSGenJob job;
+    HSGenOptions& opt = job.gen;
     opt.line_numbers = a.has('l');
     opt.quiet = a.has('q');
     opt.stats = a.has('s');
@@ -28,23 +28,9 @@ int main(int argc, char** argv) {
     opt.seed = a.has('r') ? a.integer('r') : static_cast<long>(std::time(nullptr) % 257);
     if (a.positional().size() < 1) raise(3419, "HSGen: lattice file name expected");
     if (a.positional().size() < 2) raise(3419, "HSGen: dictionary file name expected");
-    const std::string& latf = a.positional()[0];
-    const std::string& dictf = a.positional()[1];
-    Dictionary dict;
-    try {
-      dict = Dictionary::load(dictf);
-    } catch (HtkError& e) {
-      e.wrap(3413, "GenSentences: ReadDict failed");
-      throw;
-    }
-    Lattice lat;
-    try {
-      lat = read_slf(latf);
-    } catch (HtkError& e) {
-      e.wrap(3410, "GenSentences: ReadLattice failed");
-      throw;
-    }
-    r.print(generate_sentences(lat, dict, opt, latf, dictf).output);
+    job.lattice_file = a.positional()[0];
+    job.dict_file = a.positional()[1];
+    run_hsgen(job, r);
     return 0;
   });
 }

@@ -1,5 +1,7 @@
 #include "tools/hvite_stream.h"
 
+#include <memory>
+
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -132,6 +134,22 @@ StreamStats run_stream(const Network& net, const DecoderModels& models, const De
   std::fprintf(out, ".\n");
   std::fflush(out);
   return st;
+}
+
+void recognise_stream(const HVite& hv, StreamFormat fmt, const std::string& input,
+                      const Config& cfg) {
+  if (!hv.network()) raise(3230, "HVite: streaming (-R) needs a network (-w file)");
+  if (hv.options().n_toks > 1)
+    raise(3230, "HVite: streaming (-R) gives the 1-best only, not with -n");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, std::fclose);
+  if (input != "-") {
+    file.reset(std::fopen(input.c_str(), "rb"));
+    if (!file) raise(3210, "HVite: cannot open stream " + input);
+  }
+  FrameReader reader(file ? file.get() : stdin, fmt, hv.models().vec_size(),
+                     cfg.int_or("", "TARGETRATE", 100000),
+                     cfg.bool_or("", "NATURALREADORDER", false));
+  run_stream(*hv.network(), hv.models(), hv.options().dec, reader, stdout);
 }
 
 }  // namespace ghtk

@@ -13,6 +13,7 @@
 
 #include "htkio/base/config.h"
 #include "lattice/decoder/decoder.h"
+#include "tools/hvite.h"
 
 namespace ghtk {
 
@@ -52,5 +53,11 @@ struct StreamStats {
 // become final (flushed at once). Output stops at end of input.
 StreamStats run_stream(const Network& net, const DecoderModels& models, const DecoderOptions& opt,
                        FrameReader& in, std::FILE* out);
+
+// HVite -R: recognises the frames of `input` ("-" = standard input) with
+// hv's network and models, the words on standard output. HtkError 3230
+// without a network (-w file) or with -n, 3210 when input cannot be opened.
+void recognise_stream(const HVite& hv, StreamFormat fmt, const std::string& input,
+                      const Config& cfg);
 
 }  // namespace ghtk

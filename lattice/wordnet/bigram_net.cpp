@@ -5,7 +5,6 @@
 #include <unordered_map>
 
 #include "htkio/base/error.h"
-#include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
@@ -153,10 +152,6 @@ class ArpaReader {
 
 BackoffBigram parse_arpa_bigram(const std::string& text, const std::string& origin) {
   return ArpaReader(text, origin).read();
-}
-
-BackoffBigram read_arpa_bigram(const std::string& path) {
-  return parse_arpa_bigram(read_file(path, 8110), path);
 }
 
 Lattice build_backoff_bigram(const BackoffBigram& lm, const Dictionary& dict,

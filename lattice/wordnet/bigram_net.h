@@ -22,9 +22,6 @@ struct BackoffBigram {
   std::vector<std::vector<std::pair<int, float>>> successors;  // sorted by word index
 };
 
-// Reads an ARPA 1- or 2-gram file; HtkError naming file and line on bad input
-// (3030 when the file has no \data\ or is of higher order).
-BackoffBigram read_arpa_bigram(const std::string& path);
 BackoffBigram parse_arpa_bigram(const std::string& text, const std::string& origin);
 
 struct BigramNetOptions {

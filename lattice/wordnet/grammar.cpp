@@ -6,7 +6,6 @@
 #include <map>
 #include <unordered_map>
 
-#include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 #include "lattice/wordnet/grammar_net.h"
 
@@ -324,11 +323,6 @@ HParseOutput compile_grammar(const std::string& text, const std::string& origin,
   b.remove_discon(net);
   b.remove_glue(net);
   return b.to_lattice(net, opt.compat, rep);
-}
-
-HParseOutput compile_grammar_file(const std::string& path, const HParseOptions& opt,
-                                  Reporter* rep) {
-  return compile_grammar(read_file(path, 3110, "InitScan"), path, opt, rep);
 }
 
 }  // namespace ghtk

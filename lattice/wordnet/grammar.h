@@ -49,7 +49,5 @@ struct HParseOutput {
 // (duplicate words in compat mode) go to rep if given.
 HParseOutput compile_grammar(const std::string& text, const std::string& origin,
                              const HParseOptions& opt = {}, Reporter* rep = nullptr);
-HParseOutput compile_grammar_file(const std::string& path, const HParseOptions& opt = {},
-                                  Reporter* rep = nullptr);
 
 }  // namespace ghtk

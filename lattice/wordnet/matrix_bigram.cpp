@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "htkio/base/error.h"
-#include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 #include "htkio/base/log_math.h"
 
@@ -76,10 +75,6 @@ MatrixBigram parse_matrix_bigram(const std::string& text, const std::string& ori
   if (bg.words.size() < bg.logprob[0].size())
     raise(8150, "ReadMatBigram: More columns than rows in bigram " + origin);
   return bg;
-}
-
-MatrixBigram read_matrix_bigram(const std::string& path, Reporter& r) {
-  return parse_matrix_bigram(read_file(path, 8110), path, r);
 }
 
 Lattice build_matrix_bigram(const MatrixBigram& bg, const Dictionary& dict, const std::string& enter,

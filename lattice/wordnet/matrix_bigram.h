@@ -23,7 +23,6 @@ struct MatrixBigram {
 // are warned about (-8151) as HTK does; an ARPA file (a \data\ line) is
 // refused (3030).
 MatrixBigram parse_matrix_bigram(const std::string& text, const std::string& origin, Reporter& r);
-MatrixBigram read_matrix_bigram(const std::string& path, Reporter& r);
 
 // enter/exit must be the first/last word; zap_unknown: a word left out.
 Lattice build_matrix_bigram(const MatrixBigram& bg, const Dictionary& words, const std::string& enter,

@@ -2,26 +2,10 @@
 
 #include <set>
 
-#include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 #include "lattice/wordnet/net_queries.h"
 
 namespace ghtk {
-
-std::vector<std::string> read_model_names(const std::string& path) {
-  std::string text = read_file(path, 7010, "ReadHMMList");
-  std::vector<std::string> out;
-  size_t b = 0;
-  while (b < text.size()) {
-    size_t e = text.find('\n', b);
-    if (e == std::string::npos) e = text.size();
-    std::string_view line(text.data() + b, e - b);
-    size_t pos = 0;
-    if (auto w = parse_string(line, pos)) out.push_back(*w);
-    b = e + 1;
-  }
-  return out;
-}
 
 NetCheck check_network(const Lattice& lat, const Dictionary* dict,
                        const std::vector<std::string>* models) {

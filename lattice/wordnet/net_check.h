@@ -10,9 +10,6 @@
 
 namespace ghtk {
 
-// The model names of an HMM list: the first word of each line (a line
-// "logical physical" maps a logical name onto a shared model).
-std::vector<std::string> read_model_names(const std::string& path);
 
 struct NetCheck {
   std::vector<std::string> words_missing;  // network words not in the dictionary

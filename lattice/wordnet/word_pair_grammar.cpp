@@ -5,7 +5,6 @@
 #include <unordered_map>
 
 #include "htkio/base/error.h"
-#include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
@@ -62,10 +61,6 @@ WordPairGrammar parse_word_pair(const std::string& text, const std::string& orig
     ++line_no;
   }
   return g;
-}
-
-WordPairGrammar read_word_pair(const std::string& path, const Dictionary& words) {
-  return parse_word_pair(read_file(path, 3010), path, words);
 }
 
 Lattice build_word_pair(const WordPairGrammar& g,

@@ -27,7 +27,6 @@ struct WordPairGrammar {
 
 // HtkError 3040 naming file and line on bad input or a word not in words.
 WordPairGrammar parse_word_pair(const std::string& text, const std::string& origin, const Dictionary& words);
-WordPairGrammar read_word_pair(const std::string& path, const Dictionary& words);
 
 // bracket: -t start and end words for the first and last node (else !NULL).
 // Every follower must have an entry and SENTENCE-END must have one (HTK

@@ -7,7 +7,6 @@
 #include <cctype>
 
 #include "htkio/base/error.h"
-#include "htkio/base/files.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
@@ -18,8 +17,7 @@ constexpr int kTraceAlternatives = 2;  // errors of each alternative (-d)
 constexpr int kTraceSpeakers = 4;      // speaker names found by -k
 }  // namespace
 
-std::vector<std::string> read_label_list(const std::string& path) {
-  std::string text = read_file(path, 3310, "ReadHMMList");
+std::vector<std::string> parse_label_list(const std::string& text) {
   std::vector<std::string> out;
   size_t pos = 0;
   while (pos < text.size()) {

@@ -40,7 +40,8 @@ struct HResultsOptions {
 
 // Reads HResults' label list: the first word of each non-blank line.
 // Throws HtkError 3310 if the file cannot be read.
-std::vector<std::string> read_label_list(const std::string& path);
+// The labels of a label list file: the first word of each line.
+std::vector<std::string> parse_label_list(const std::string& text);
 
 // Accumulates the statistics of one HResults run and prints as it goes
 // (per-file lines, aligned transcriptions) and at the end, through out.

@@ -24,13 +24,13 @@ class GoldenGrammar : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GoldenGrammar, ByteIdenticalToHTK) {
   std::string stem = golden(GetParam());
-  HParseOutput out = compile_grammar_file(stem + ".gram");
+  HParseOutput out = compile_grammar(test::slurp(stem + ".gram"), stem + ".gram");
   EXPECT_EQ(format_slf(out.lattice), ghtk::test::slurp(stem + ".slf"));
 }
 
 TEST_P(GoldenGrammar, SameLanguageAsHTK) {
   std::string stem = golden(GetParam());
-  Lattice ours = compile_grammar_file(stem + ".gram").lattice;
+  Lattice ours = compile_grammar(test::slurp(stem + ".gram"), stem + ".gram").lattice;
   Lattice htk = read_slf(stem + ".slf");
   auto a = word_sequences(ours, 8), b = word_sequences(htk, 8);
   EXPECT_FALSE(a.empty());

@@ -43,7 +43,7 @@ TEST(HSGen, LmWeightedChoicesAndOutSymsAsHTK) {
   SlfWriteOptions w;
   w.lm = true;
   Lattice lat = parse_slf(
-      format_slf(compile_grammar_file(golden("formats/hparse/repeat.gram")).lattice, w), "rl.slf");
+      format_slf(compile_grammar(test::slurp(golden("formats/hparse/repeat.gram")), golden("formats/hparse/repeat.gram")).lattice, w), "rl.slf");
   Dictionary d = Dictionary::parse("GARB GARB\nREL REL\nSIL SIL\nTip\nTpd [T]\n", "r.dict");
   HSGenOptions o;
   o.count = 6;

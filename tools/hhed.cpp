@@ -1,0 +1,44 @@
+#include "tools/hhed.h"
+
+#include <algorithm>
+
+#include "hmmdefs/edit/hmm_edit.h"
+#include "hmmdefs/mmf/mmf.h"
+#include "htkio/base/files.h"
+
+namespace ghtk {
+namespace {
+
+void print_loaded(const HmmSet& hs, Reporter& r) {
+  int max_states = 0, max_mixes = 0;
+  for (const HmmDef* h : hs.physical_hmms()) {
+    max_states = std::max(max_states, h->num_states);
+    for (int i = 1; i + 1 < h->num_states; ++i)
+      for (const StreamElem& se : h->states[i]->streams)
+        max_mixes = std::max(max_mixes, se.num_mix());
+  }
+  r.printf("HHEd\n %d/%d Models Loaded [%d states max, %d mixes max]\n", hs.num_logical(),
+           hs.num_physical(), max_states, max_mixes);
+}
+
+}  // namespace
+
+void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
+  const MmfConfig mcfg = MmfConfig::from_config(cfg);
+  const std::string script = read_file(job.script_file, 2610, "DoEdit");
+  HmmSet hs;
+  hs.allow_tee = true;  // HTK loads these sets with tee models allowed
+  for (const std::string& h : job.mmf_files) add_mmf(hs, h);
+  make_hmm_set(hs, job.hmm_list);
+  load_hmm_set(hs, job.hmm_dir, job.hmm_ext, mcfg, &r);
+  if (r.trace() != 0) print_loaded(hs, r);
+  HHEdEditor ed(hs, r);
+  ed.run_script(script, job.script_file);
+  if (r.tracing(7)) r.print("\nSaving new HMM files ...\n");
+  ed.finish();
+  if (!job.out_mmf.empty()) save_in_one_file(hs, job.out_mmf);
+  save_hmm_set(hs, job.out_dir, job.out_ext, "", job.binary || mcfg.save_binary, mcfg);
+  if (r.tracing(7)) r.print("Edit Complete\n");
+}
+
+}  // namespace ghtk
