@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
   double fps1 = 0;
   for (int threads : {1, 2}) {
     HmmSet hs = load_hmm_set({dir + "/hmm0"}, dir + "/models.lst", MmfConfig{}, nullptr);
-    HERestOptions o;
+    EmbeddedTrainerOptions o;
     o.prune = {250, 150, 1000, 10.0};
     o.min_examples = 1;
     Reporter quiet("HERest", static_cast<std::FILE*>(nullptr), 0);

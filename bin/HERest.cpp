@@ -41,8 +41,8 @@ HERestJob herest_job(Args& a) {
   if (a.has('F')) a.config().set("HPARM", "SOURCEFORMAT", a.str('F'));  // HTK's -F
   const Config& cfg = a.config();
   HERestJob job;
-  HERestOptions& opt = job.train;
-  opt = HERestOptions::from_config(cfg);
+  EmbeddedTrainerOptions& opt = job.train;
+  opt = EmbeddedTrainerOptions::from_config(cfg);
   if (a.has('c')) opt.prune.min_frwd = a.checked_real('c', 0.0, 1000.0);
   if (a.has('t')) {
     const OptionValue* t = a.last('t');

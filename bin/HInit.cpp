@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
                 2119, ""};
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     HInitJob job;
-    HInitOptions& o = job.opt;
+    SegmentalKMeansOptions& o = job.opt;
     const Config& cfg = a.config();
     if (a.has('e')) o.epsilon = float(a.checked_real('e', 0.0, 1.0));
     if (a.has('i')) o.max_iter = int(a.checked_int('i', 0, 100));

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   return run_tool(argc, argv, spec, [](Args& a, Reporter& rep) {
     const Config& cfg = a.config();
     HResultsJob job;
-    HResultsOptions& o = job.scoring;
+    ScoringOptions& o = job.scoring;
     o.ref_level = static_cast<int>(cfg.int_or("HRESULTS", "REFLEVEL", 0));
     o.test_level = static_cast<int>(cfg.int_or("HRESULTS", "TESTLEVEL", 0));
     o.ignore_case = cfg.bool_or("HRESULTS", "IGNORECASE", false);

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                 3419, ""};
   return run_tool(argc, argv, spec, [](Args& a, Reporter& r) {
     HSGenJob job;
-    HSGenOptions& opt = job.gen;
+    SentenceGenOptions& opt = job.gen;
     opt.line_numbers = a.has('l');
     opt.quiet = a.has('q');
     opt.stats = a.has('s');

@@ -70,7 +70,7 @@ namespace {
 
 void print_header(const HERestJob& job, const HmmSet& hs, const EmbeddedTrainer& trainer,
                   Reporter& r) {
-  const HERestOptions& opt = job.train;
+  const EmbeddedTrainerOptions& opt = job.train;
   if (r.tracing(1)) {
     std::string up = "HERest  ML Updating: ";
     if (opt.update.trans) up += "Transitions ";

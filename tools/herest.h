@@ -15,7 +15,7 @@
 namespace ghtk {
 
 struct HERestJob {
-  HERestOptions train;
+  EmbeddedTrainerOptions train;
   std::string hmm_list;
   std::vector<std::string> mmf_files;  // -H
   std::string hmm_dir, hmm_ext;        // -d, -x

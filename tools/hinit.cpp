@@ -7,7 +7,7 @@ namespace ghtk {
 namespace {
 
 std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HInitJob& job) {
-  const HInitOptions& o = job.opt;
+  const SegmentalKMeansOptions& o = job.opt;
   std::string h = strf("%s HMM %s . . . \n", o.uniform ? "Initialising " : "Updating ",
                        job.model_file.c_str());
   h += hmm_profile(hs, hmm);
@@ -38,7 +38,7 @@ void run_hinit(const HInitJob& job, Reporter& rep) {
   if (segs.count() < job.opt.min_seg)
     raise(2121, strf("HInit: Too Few Observation Sequences [%d]", segs.count()));
   if (rep.tracing(1)) rep.printf("%d Observation Sequences Loaded\n", segs.count());
-  hinit_estimate(m.hs, *m.hmm, segs, job.opt, rep);
+  segmental_kmeans(m.hs, *m.hmm, segs, job.opt, rep);
   if (!job.out_name.empty()) rename_hmm(m.hs, *m.hmm, job.out_name);
   save_hmm_set(m.hs, job.out_dir, "", "", job.binary, m.mcfg);
   if (rep.tracing(1))

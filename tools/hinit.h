@@ -10,7 +10,7 @@ namespace ghtk {
 
 // Nothing is written unless everything succeeds.
 struct HInitJob : TrainJob {
-  HInitOptions opt;
+  SegmentalKMeansOptions opt;
 };
 void run_hinit(const HInitJob& job, Reporter& rep);
 

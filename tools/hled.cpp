@@ -28,9 +28,9 @@ void run_hled(const HLEdJob& job, Reporter& rep) {
   LabelStore store;
   for (const std::string& m : job.mlfs) store.add_mlf(m);
   store.set_options(job.labels);
-  HLEdScript script =
-      parse_hled_script(read_file(job.script_file, 1210, "ReadScript"), job.script_file);
-  HLEdOptions eopt = job.edit;
+  EditScript script =
+      parse_edit_script(read_file(job.script_file, 1210, "ReadScript"), job.script_file);
+  LabelEditOptions eopt = job.edit;
   Dictionary dict;
   if (!job.dict_file.empty()) {
     try {

@@ -12,7 +12,7 @@
 namespace ghtk {
 
 struct HLEdJob {
-  HLEdOptions edit;
+  LabelEditOptions edit;
   LabelOptions labels;
   std::vector<std::string> mlfs;   // -I: input MLFs
   std::string script_file;

@@ -8,7 +8,7 @@
 namespace ghtk {
 
 void run_hparse(const HParseJob& job, Reporter& rep) {
-  HParseOutput out;
+  CompiledGrammar out;
   try {
     out = compile_grammar(read_file(job.grammar_file, 3110, "InitScan"), job.grammar_file,
                           job.grammar, &rep);

@@ -9,7 +9,7 @@
 namespace ghtk {
 
 struct HParseJob {
-  HParseOptions grammar;
+  GrammarOptions grammar;
   std::string grammar_file, lattice_file;
   std::string dict_file;  // -d ("" = none)
   bool lm = false;        // -l: LM log probabilities in the lattice

@@ -8,7 +8,7 @@ namespace {
 
 std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HRestJob& job,
                         unsigned update) {
-  const HRestOptions& o = job.opt;
+  const SegmentBaumWelchOptions& o = job.opt;
   std::string h = strf("Reestimating HMM %s . . . \n", job.model_file.c_str());
   h += hmm_profile(hs, hmm);
   h += strf(" SegLab   :  %s\n", job.label.empty() ? "NONE" : job.label.c_str());
@@ -29,7 +29,7 @@ std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HRestJob& job
 
 void run_hrest(const HRestJob& job, Reporter& rep) {
   LoadedModel m = load_trainer_model(job, 2228, "Initialise1", rep);
-  HRestOptions opt = job.opt;
+  SegmentBaumWelchOptions opt = job.opt;
   // HTK updates shared (~m, ~s) Gaussians only through HERest.
   if (m.hs.kind != HSetKind::Plain) opt.update &= ~unsigned(UpMeans | UpVars);
   if (rep.tracing(1)) {
@@ -43,7 +43,7 @@ void run_hrest(const HRestJob& job, Reporter& rep) {
   if (rep.tracing(1))
     rep.printf("%d Examples loaded, Max length = %d, Min length = %d\n", segs.count(),
                segs.max_length(), segs.min_length());
-  hrest_estimate(m.hs, *m.hmm, segs, opt, rep);
+  segment_baum_welch(m.hs, *m.hmm, segs, opt, rep);
   save_hmm_set(m.hs, job.out_dir, "", "", job.binary, m.mcfg);
 }
 

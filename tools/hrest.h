@@ -9,7 +9,7 @@
 namespace ghtk {
 
 struct HRestJob : TrainJob {
-  HRestOptions opt;
+  SegmentBaumWelchOptions opt;
 };
 // The whole tool, as HRest's main. Nothing is written unless it succeeds.
 void run_hrest(const HRestJob& job, Reporter& rep);

@@ -14,7 +14,7 @@
 namespace ghtk {
 
 struct HResultsJob {
-  HResultsOptions scoring;
+  ScoringOptions scoring;
   LabelOptions labels;
   LabelFormat ref_format = LabelFormat::HTK;   // -G
   LabelFormat test_format = LabelFormat::HTK;  // -g (else -G)

@@ -9,7 +9,7 @@
 namespace ghtk {
 
 struct HSGenJob {
-  HSGenOptions gen;
+  SentenceGenOptions gen;
   std::string lattice_file, dict_file;
 };
 

@@ -66,18 +66,18 @@ void forget_macro(HmmSet& hs, char t, std::string& macro_field) {
 
 }  // namespace
 
-void HHEdEditor::skip_space() {
+void HmmEditor::skip_space() {
   while (pos_ < text_->size() && std::isspace(static_cast<unsigned char>((*text_)[pos_]))) ++pos_;
 }
 
-std::string HHEdEditor::read_string(const char* what) {
+std::string HmmEditor::read_string(const char* what) {
   skip_space();
   std::optional<std::string> s = parse_string(*text_, pos_);
   if (!s) raise(2650, strf("ChkedAlpha: String read error - %s", what));
   return *s;
 }
 
-int HHEdEditor::read_int(const char* what, int lo, int hi) {
+int HmmEditor::read_int(const char* what, int lo, int hi) {
   skip_space();
   const size_t start = pos_;
   while (pos_ < text_->size() && !std::isspace(static_cast<unsigned char>((*text_)[pos_]))) ++pos_;
@@ -87,7 +87,7 @@ int HHEdEditor::read_int(const char* what, int lo, int hi) {
   return static_cast<int>(*v);
 }
 
-double HHEdEditor::read_float(const char* what, double lo, double hi) {
+double HmmEditor::read_float(const char* what, double lo, double hi) {
   skip_space();
   const size_t start = pos_;
   while (pos_ < text_->size() && !std::isspace(static_cast<unsigned char>((*text_)[pos_]))) ++pos_;
@@ -97,7 +97,7 @@ double HHEdEditor::read_float(const char* what, double lo, double hi) {
   return *v;
 }
 
-void HHEdEditor::run_script(const std::string& text, const std::string& name) {
+void HmmEditor::run_script(const std::string& text, const std::string& name) {
   text_ = &text;
   pos_ = 0;
   for (;;) {
@@ -121,7 +121,7 @@ void HHEdEditor::run_script(const std::string& text, const std::string& name) {
 }
 
 // AT/RT: HTK's EditTransMat, in single precision as HTK.
-void HHEdEditor::edit_trans(bool adding) {
+void HmmEditor::edit_trans(bool adding) {
   int max_states = 0;
   for (const HmmDef* h : hs_.physical_hmms()) max_states = std::max(max_states, h->num_states);
   const int i = read_int("From state", 1, max_states - 1);
@@ -170,7 +170,7 @@ void HHEdEditor::edit_trans(bool adding) {
 // the heaviest, counting weight minus the times it was split already, and
 // components whose gConst is over 4 deviations below the set's mean are
 // avoided.
-void HHEdEditor::mix_up() {
+void HmmEditor::mix_up() {
   skip_space();
   int trg;
   if (pos_ < text_->size() && (*text_)[pos_] == '+') {
@@ -297,7 +297,7 @@ void HHEdEditor::mix_up() {
 }
 
 // TI: HTK's TieCommand and its Tie* functions.
-void HHEdEditor::tie() {
+void HmmEditor::tie() {
   const std::string name = read_string("TI macro name");
   if (name.size() > 20) rep_.warning(2639, strf("TieCommand: %s is rather long for a macro name!", name.c_str()));
   ItemList l = parse_item_list(*text_, pos_, hs_, ' ');
@@ -388,7 +388,7 @@ void HHEdEditor::tie() {
 
 // UT: HTK's Untie* functions: each item gets its own copy while others
 // still use the macro; the last user keeps it, no longer as a macro.
-void HHEdEditor::untie() {
+void HmmEditor::untie() {
   if (rep_.tracing(T_BID | T_MAC)) rep_.print("\nUT {}\n Untie previously tied structures\n");
   ItemList l = parse_item_list(*text_, pos_, hs_, ' ');
   if (l.empty()) {
@@ -468,7 +468,7 @@ void HHEdEditor::untie() {
 // CO: HTK's CompactCommand: models with the same transition matrix and
 // states (or, when means and variances are macros, equivalent states)
 // become one physical model; the new HMM list is written.
-void HHEdEditor::compact() {
+void HmmEditor::compact() {
   const std::string fn = read_string("CO hmmlist file name");
   if (rep_.tracing(T_BID)) rep_.printf("\nCO %s\n Create compact HMMList\n", fn.c_str());
   bool seen_mean = false, seen_var = false;
@@ -535,7 +535,7 @@ void HHEdEditor::compact() {
 
 // SH: HTK's ShowHMMSet (its ShowWhere remembers the last place printed,
 // across models and commands).
-void HHEdEditor::show() {
+void HmmEditor::show() {
   rep_.print("Summary of Current HMM Set\n");
   auto where = [&](int j, int s, int m) {
     if (j != show_state_) {
@@ -581,7 +581,7 @@ void HHEdEditor::show() {
 
 // HTK's PurgeMacros: macros no model uses any more are dropped (variance
 // floors are kept).
-void HHEdEditor::purge_macros() {
+void HmmEditor::purge_macros() {
   std::unordered_set<const void*> used;
   for (const HmmDef* h : hs_.physical_hmms()) {
     used.insert(h->trans.get());
@@ -617,7 +617,7 @@ void HHEdEditor::purge_macros() {
   }
 }
 
-void HHEdEditor::finish() {
+void HmmEditor::finish() {
   fix_all_gconsts(hs_);
   purge_macros();
 }

@@ -18,9 +18,9 @@ namespace ghtk {
 
 class Reporter;
 
-class HHEdEditor {
+class HmmEditor {
  public:
-  HHEdEditor(HmmSet& hs, Reporter& rep) : hs_(hs), rep_(rep) {}
+  HmmEditor(HmmSet& hs, Reporter& rep) : hs_(hs), rep_(rep) {}
   // Runs every command of an edit script (text; name for messages).
   // HtkError 2650 for an unknown command or a missing blank after it.
   void run_script(const std::string& text, const std::string& name);

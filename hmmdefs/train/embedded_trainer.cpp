@@ -14,8 +14,8 @@
 
 namespace ghtk {
 
-HERestOptions HERestOptions::from_config(const Config& cfg) {
-  HERestOptions opt;
+EmbeddedTrainerOptions EmbeddedTrainerOptions::from_config(const Config& cfg) {
+  EmbeddedTrainerOptions opt;
   for (const char* mod : {"HFWDBKWD", "HFB"}) {  // HFB's configuration, as HTK reads it
     if (auto v = cfg.get_float(mod, "PRUNEINIT")) opt.prune.init = *v;
     if (auto v = cfg.get_float(mod, "PRUNEINC")) opt.prune.inc = *v;
@@ -75,7 +75,7 @@ int intern(std::unordered_map<const T*, int>& map, std::vector<T*>& list, T* p) 
 
 }  // namespace
 
-EmbeddedTrainer::EmbeddedTrainer(HmmSet& hs, const HERestOptions& options, Reporter& rep)
+EmbeddedTrainer::EmbeddedTrainer(HmmSet& hs, const EmbeddedTrainerOptions& options, Reporter& rep)
     : hs_(hs), opts_(options), bind_(std::make_unique<Binding>()) {
   Binding& b = *bind_;
   if (hs.kind == HSetKind::Tied || hs.kind == HSetKind::Discrete)
@@ -157,7 +157,7 @@ EmbeddedTrainer::EmbeddedTrainer(HmmSet& hs, const HERestOptions& options, Repor
 EmbeddedTrainer::~EmbeddedTrainer() = default;
 
 EmbeddedTrainer::Workspace::Workspace(const fb::FlatSet& set, const AccLayout& layout,
-                                     const HERestOptions& o, size_t n_models)
+                                     const EmbeddedTrainerOptions& o, size_t n_models)
     : fb(set, o.prune, o.update), utt(layout), totals(layout, n_models) {}
 
 std::unique_ptr<EmbeddedTrainer::Workspace> EmbeddedTrainer::make_workspace() const {

@@ -30,7 +30,7 @@ namespace ghtk {
 class Config;
 class Reporter;
 
-struct HERestOptions {
+struct EmbeddedTrainerOptions {
   fb::PruneSettings prune;
   fb::UpdateFlags update;
   double min_var = 0.0;         // -v (used when there is no varFloor macro)
@@ -45,7 +45,7 @@ struct HERestOptions {
   // PRUNELIM, MINFORPROB), HEREST: ACCFORMAT (HTK or EXACT; HtkError 2319
   // otherwise), HTRAIN/HEREST: BINARYACCFORMAT, HTRAIN: NATURALREADORDER /
   // NATURALWRITEORDER.
-  static HERestOptions from_config(const Config& cfg);
+  static EmbeddedTrainerOptions from_config(const Config& cfg);
 };
 
 // Parses HERest's -u letters (t m v w; a s p are HTK's adaptation modes,
@@ -56,13 +56,13 @@ class EmbeddedTrainer {
  public:
   // hs must be loaded; only single-stream, diagonal-covariance continuous
   // systems are supported (HtkError 7399 otherwise).
-  EmbeddedTrainer(HmmSet& hs, const HERestOptions& options, Reporter& rep);
+  EmbeddedTrainer(HmmSet& hs, const EmbeddedTrainerOptions& options, Reporter& rep);
   ~EmbeddedTrainer();
 
   // What one thread uses: the forward-backward buffers, one utterance's
   // statistics and the thread's totals.
   struct Workspace {
-    Workspace(const fb::FlatSet& set, const AccLayout& layout, const HERestOptions& o,
+    Workspace(const fb::FlatSet& set, const AccLayout& layout, const EmbeddedTrainerOptions& o,
               size_t n_models);
     fb::ForwardBackward fb;
     UttAccum utt;
@@ -104,7 +104,7 @@ class EmbeddedTrainer {
   struct Binding;  // flat index -> HmmSet objects
   HtkAccFormat htk_format() const;
   HmmSet& hs_;
-  HERestOptions opts_;
+  EmbeddedTrainerOptions opts_;
   fb::FlatSet flat_;
   AccLayout layout_;
   AccTotals totals_;

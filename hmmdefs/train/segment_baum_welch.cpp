@@ -12,9 +12,9 @@
 namespace ghtk {
 namespace {
 
-class HRestEstimator {
+class SegmentBaumWelch {
  public:
-  HRestEstimator(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HRestOptions& o,
+  SegmentBaumWelch(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentBaumWelchOptions& o,
                  Reporter& rep)
       : hs_(hs), hmm_(hmm), segs_(segs), o_(o), rep_(rep), N_(hmm.num_states),
         S_(hs.opts.num_streams()), swidth_(hs.opts.swidth), offsets_(stream_offsets(swidth_)),
@@ -383,7 +383,7 @@ class HRestEstimator {
   HmmSet& hs_;
   HmmDef& hmm_;
   const SegmentStore& segs_;
-  const HRestOptions& o_;
+  const SegmentBaumWelchOptions& o_;
   Reporter& rep_;
   const int N_, S_;
   std::vector<int> swidth_, offsets_;
@@ -401,9 +401,9 @@ class HRestEstimator {
 
 }  // namespace
 
-void hrest_estimate(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HRestOptions& o,
+void segment_baum_welch(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentBaumWelchOptions& o,
                     Reporter& rep) {
-  HRestEstimator(hs, hmm, segs, o, rep).run();
+  SegmentBaumWelch(hs, hmm, segs, o, rep).run();
 }
 
 }  // namespace ghtk

@@ -18,7 +18,7 @@
 
 namespace ghtk {
 
-struct HRestOptions {
+struct SegmentBaumWelchOptions {
   int max_iter = 20;          // -i
   float epsilon = 1.0e-4f;    // -e
   float min_var = 0.0f;       // -v (used when there is no varFloor macro)
@@ -32,7 +32,7 @@ struct HRestOptions {
 // Re-estimates `hmm` in place. -T 1 prints HTK's per-iteration line.
 // HtkError with HRest's codes: 2222 zero occupation or covariance, 2223
 // weight floor too large, 2226 no usable example, 2290 weight above 1.
-void hrest_estimate(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HRestOptions& o,
+void segment_baum_welch(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentBaumWelchOptions& o,
                     Reporter& rep);
 
 }  // namespace ghtk

@@ -12,9 +12,9 @@
 namespace ghtk {
 namespace {
 
-class HInitEstimator {
+class SegmentalKMeans {
  public:
-  HInitEstimator(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HInitOptions& o,
+  SegmentalKMeans(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentalKMeansOptions& o,
                  Reporter& rep)
       : hs_(hs), hmm_(hmm), segs_(segs), o_(o), rep_(rep), N_(hmm.num_states),
         swidth_(hs.opts.swidth), offsets_(stream_offsets(swidth_)),
@@ -234,7 +234,7 @@ class HInitEstimator {
   HmmSet& hs_;
   HmmDef& hmm_;
   const SegmentStore& segs_;
-  const HInitOptions& o_;
+  const SegmentalKMeansOptions& o_;
   Reporter& rep_;
   const int N_;
   std::vector<int> swidth_, offsets_;
@@ -245,9 +245,9 @@ class HInitEstimator {
 
 }  // namespace
 
-void hinit_estimate(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HInitOptions& o,
+void segmental_kmeans(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentalKMeansOptions& o,
                     Reporter& rep) {
-  HInitEstimator(hs, hmm, segs, o, rep).run();
+  SegmentalKMeans(hs, hmm, segs, o, rep).run();
 }
 
 }  // namespace ghtk

@@ -17,7 +17,7 @@
 
 namespace ghtk {
 
-struct HInitOptions {
+struct SegmentalKMeansOptions {
   int max_iter = 20;          // -i
   float epsilon = 1.0e-4f;    // -e
   float min_var = 1.0e-2f;    // -v (used when there is no varFloor macro)
@@ -32,7 +32,7 @@ struct HInitOptions {
 // HInit's codes: 2122 segment shorter than the states, 2126 no Viterbi
 // path, 2127 a parameter with no frames, 2190 bad transition counts,
 // 7120 clustering failure.
-void hinit_estimate(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const HInitOptions& o,
+void segmental_kmeans(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentalKMeansOptions& o,
                     Reporter& rep);
 
 }  // namespace ghtk

@@ -313,8 +313,8 @@ class Parser {
 
 }  // namespace
 
-HParseOutput compile_grammar(const std::string& text, const std::string& origin,
-                             const HParseOptions& opt, Reporter* rep) {
+CompiledGrammar compile_grammar(const std::string& text, const std::string& origin,
+                             const GrammarOptions& opt, Reporter* rep) {
   Builder b;
   Scanner s(text, origin);
   s.next();

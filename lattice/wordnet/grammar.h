@@ -32,13 +32,13 @@ class GrammarError : public HtkError {
   std::string line_text_;
 };
 
-struct HParseOptions {
+struct GrammarOptions {
   // HTK V1.x compatibility (-c): WD_BEGIN%word ... WD_END%word brackets a
   // word's models; the words become nodes and a dictionary is generated.
   bool compat = false;
 };
 
-struct HParseOutput {
+struct CompiledGrammar {
   Lattice lattice;
   Dictionary dict;        // compat mode only
   int num_word_begin = 0; // WD_BEGIN nodes found (compat mode)
@@ -47,7 +47,7 @@ struct HParseOutput {
 // Compiles grammar text. Throws GrammarError (3150) on syntax errors and
 // HtkError (3130 undefined variable, 3131 bad network) otherwise; warnings
 // (duplicate words in compat mode) go to rep if given.
-HParseOutput compile_grammar(const std::string& text, const std::string& origin,
-                             const HParseOptions& opt = {}, Reporter* rep = nullptr);
+CompiledGrammar compile_grammar(const std::string& text, const std::string& origin,
+                             const GrammarOptions& opt = {}, Reporter* rep = nullptr);
 
 }  // namespace ghtk

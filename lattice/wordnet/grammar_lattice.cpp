@@ -43,8 +43,8 @@ int word_begin_num(Node* p) {
 
 }  // namespace
 
-HParseOutput Builder::to_lattice(Net& net, bool compat, Reporter* rep) {
-  HParseOutput out;
+CompiledGrammar Builder::to_lattice(Net& net, bool compat, Reporter* rep) {
+  CompiledGrammar out;
   // Node types; a shared successor set becomes a !NULL node.
   for (Node* p = net.chain; p; p = p->chain) {
     NodeType t = NodeType::Unknown;

@@ -79,7 +79,7 @@ class Builder {
 
   void remove_discon(Net& net);
   void remove_glue(Net& net);
-  HParseOutput to_lattice(Net& net, bool compat, Reporter* rep);
+  CompiledGrammar to_lattice(Net& net, bool compat, Reporter* rep);
 
  private:
   LinkSet* new_set(int size);

@@ -8,7 +8,7 @@
 
 namespace ghtk {
 
-HSGenResult generate_sentences(const Lattice& in, const Dictionary& dict, const HSGenOptions& opt,
+SentenceGenResult generate_sentences(const Lattice& in, const Dictionary& dict, const SentenceGenOptions& opt,
                                const std::string& lat_name, const std::string& dict_name) {
   const Lattice lat = expand_sublattices(in);
   for (const auto& n : lat.nodes)
@@ -21,7 +21,7 @@ HSGenResult generate_sentences(const Lattice& in, const Dictionary& dict, const 
   std::vector<std::vector<const SlfLink*>> foll(lat.nodes.size());
   for (auto it = lat.links.rbegin(); it != lat.links.rend(); ++it) foll[it->start].push_back(&*it);
 
-  HSGenResult res;
+  SentenceGenResult res;
   std::string& out = res.output;
   Rand48 rng(opt.seed);
   const bool quiet = opt.quiet || (opt.trace & 2);

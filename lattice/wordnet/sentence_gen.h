@@ -27,7 +27,7 @@ class Rand48 {
   uint64_t x_;
 };
 
-struct HSGenOptions {
+struct SentenceGenOptions {
   int count = 100;          // -n
   bool line_numbers = false;  // -l
   bool quiet = false;       // -q
@@ -37,7 +37,7 @@ struct HSGenOptions {
   bool keep_sentences = false;
 };
 
-struct HSGenResult {
+struct SentenceGenResult {
   std::string output;               // what HSGen prints
   std::vector<WordSeq> sentences;   // node words, when keep_sentences
   double entropy = 0, perplexity = 0;
@@ -47,8 +47,8 @@ struct HSGenResult {
 
 // Throws HtkError 8251 when a network word is not in the dictionary (HTK
 // reads the network against it) and 3420 for a network without a start.
-HSGenResult generate_sentences(const Lattice& lat, const Dictionary& dict,
-                               const HSGenOptions& opt, const std::string& lat_name = "",
+SentenceGenResult generate_sentences(const Lattice& lat, const Dictionary& dict,
+                               const SentenceGenOptions& opt, const std::string& lat_name = "",
                                const std::string& dict_name = "");
 
 }  // namespace ghtk

@@ -11,7 +11,7 @@
 
 namespace ghtk {
 
-const std::vector<std::string>& HLEdScript::context(const std::string& name) const {
+const std::vector<std::string>& EditScript::context(const std::string& name) const {
   for (const Context& c : contexts)
     if (c.name == name) return c.labels;
   raise(1230, "GetContext: Context " + name + " not defined by DC command");
@@ -178,8 +178,8 @@ int level_number(const std::string& s) {
 
 }  // namespace
 
-HLEdScript parse_hled_script(const std::string& text, const std::string& origin) {
-  HLEdScript sc;
+EditScript parse_edit_script(const std::string& text, const std::string& origin) {
+  EditScript sc;
   Source src(text, origin);
   while (auto op = read_cmd(src)) {
     switch (*op) {

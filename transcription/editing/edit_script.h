@@ -27,7 +27,7 @@ struct Context {
   std::vector<std::string> labels;
 };
 
-struct HLEdScript {
+struct EditScript {
   std::vector<EditCmd> cmds;       // the commands executed for each label list
   std::vector<Context> contexts;   // DC definitions, newest first (HTK's lookup order)
   std::vector<std::string> word_bounds;     // WB
@@ -42,6 +42,6 @@ struct HLEdScript {
 
 // Parses a script. origin names the file in errors (HtkError 1230/1231,
 // with HTK's "line L/col C/char N in file" positions).
-HLEdScript parse_hled_script(const std::string& text, const std::string& origin);
+EditScript parse_edit_script(const std::string& text, const std::string& origin);
 
 }  // namespace ghtk

@@ -10,7 +10,7 @@
 
 namespace ghtk {
 
-LabelEditor::LabelEditor(const HLEdScript& script, const HLEdOptions& options)
+LabelEditor::LabelEditor(const EditScript& script, const LabelEditOptions& options)
     : script_(script), opt_(options), find_counts_(script.num_finds, 0) {}
 
 int LabelEditor::new_node(const std::string& name, double start, double end) {

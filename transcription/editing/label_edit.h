@@ -15,7 +15,7 @@
 
 namespace ghtk {
 
-struct HLEdOptions {
+struct LabelEditOptions {
   double min_gap = 50000.0;          // -g: FG fills gaps longer than this (100 ns)
   const Dictionary* dict = nullptr;  // -d: EX expands words to their first pronunciation
   bool no_bounds = false;            // -b: drop all times on output
@@ -23,7 +23,7 @@ struct HLEdOptions {
 
 class LabelEditor {
  public:
-  LabelEditor(const HLEdScript& script, const HLEdOptions& options);
+  LabelEditor(const EditScript& script, const LabelEditOptions& options);
 
   // Edits one label file's transcription. Warnings (a missing level) go to
   // rep. Throws HtkError 1230-1232, 1290, 6570 as HTK does.
@@ -72,8 +72,8 @@ class LabelEditor {
   void delete_level(int lev);
   List* level(int n);  // HTK's VGetLabelList: level n with the top-level swap
 
-  const HLEdScript& script_;
-  HLEdOptions opt_;
+  const EditScript& script_;
+  LabelEditOptions opt_;
   std::vector<int> find_counts_;
   Counts counts_;
   bool tri_strip_ = false;

@@ -30,7 +30,7 @@ std::vector<std::string> parse_label_list(const std::string& text) {
   return out;
 }
 
-ResultsScorer::ResultsScorer(const HResultsOptions& options, const std::vector<std::string>& labels,
+ResultsScorer::ResultsScorer(const ScoringOptions& options, const std::vector<std::string>& labels,
                              Reporter& out)
     : opt_(options), out_(out) {
   null_id_ = id_of(opt_.null_name);

@@ -17,7 +17,7 @@
 
 namespace ghtk {
 
-struct HResultsOptions {
+struct ScoringOptions {
   std::string phrase_label = "SENT";  // -a, PHRASELABEL
   std::string unit_label = "WORD";    // -b, PHONELABEL
   bool ignore_case = false;           // -c, IGNORECASE
@@ -49,7 +49,7 @@ class ResultsScorer {
  public:
   // Prints the "Sentence Scores" banner for -f (HTK's Initialise). Throws
   // HtkError 3332 when -p is asked with more than 200 labels.
-  ResultsScorer(const HResultsOptions& options, const std::vector<std::string>& labels,
+  ResultsScorer(const ScoringOptions& options, const std::vector<std::string>& labels,
                 Reporter& out);
   ~ResultsScorer();
 
@@ -103,7 +103,7 @@ class ResultsScorer {
   float hit_rate(int idx, int fa_per_hour) const;
   float fom(int idx) const;
 
-  HResultsOptions opt_;
+  ScoringOptions opt_;
   Reporter& out_;
   std::unordered_map<std::string, int> ids_;
   std::vector<std::string> names_;

@@ -16,7 +16,7 @@ using ghtk::test::golden;
 
 namespace {
 
-std::string compile(const std::string& text, SlfWriteOptions w = {}, HParseOptions o = {}) {
+std::string compile(const std::string& text, SlfWriteOptions w = {}, GrammarOptions o = {}) {
   return format_slf(compile_grammar(text, "test.gram", o).lattice, w);
 }
 
@@ -24,7 +24,7 @@ class GoldenGrammar : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GoldenGrammar, ByteIdenticalToHTK) {
   std::string stem = golden(GetParam());
-  HParseOutput out = compile_grammar(test::slurp(stem + ".gram"), stem + ".gram");
+  CompiledGrammar out = compile_grammar(test::slurp(stem + ".gram"), stem + ".gram");
   EXPECT_EQ(format_slf(out.lattice), ghtk::test::slurp(stem + ".slf"));
 }
 
@@ -155,9 +155,9 @@ J=10    S=1    E=6
 }
 
 TEST(HParse, CompatModeLatticeAndDictionaryAsHTK) {
-  HParseOptions o;
+  GrammarOptions o;
   o.compat = true;
-  HParseOutput out = compile_grammar(R"SLF($w1 = WD_BEGIN%one w ah n WD_END%one;
+  CompiledGrammar out = compile_grammar(R"SLF($w1 = WD_BEGIN%one w ah n WD_END%one;
 $w2 = WD_BEGIN%two t uw WD_END%two | WD_BEGIN%two t u WD_END%two;
 ( sil < $w1 | $w2 | sp%% > sil%SIL )
 )SLF", "compat.gram", o);

@@ -23,7 +23,7 @@ TEST(Rand48, MatchesPosixDrand48) {
 }
 
 TEST(HSGen, UniformChoicesAsHTK) {
-  HSGenOptions o;
+  SentenceGenOptions o;
   o.count = 4;
   o.stats = true;
   o.line_numbers = true;
@@ -45,7 +45,7 @@ TEST(HSGen, LmWeightedChoicesAndOutSymsAsHTK) {
   Lattice lat = parse_slf(
       format_slf(compile_grammar(test::slurp(golden("formats/hparse/repeat.gram")), golden("formats/hparse/repeat.gram")).lattice, w), "rl.slf");
   Dictionary d = Dictionary::parse("GARB GARB\nREL REL\nSIL SIL\nTip\nTpd [T]\n", "r.dict");
-  HSGenOptions o;
+  SentenceGenOptions o;
   o.count = 6;
   o.stats = true;
   o.seed = 94;
@@ -67,7 +67,7 @@ TEST(HSGen, SentencesAreAcceptedByTheNetwork) {
     Lattice lat = read_slf(golden(std::string(g) + ".slf"));
     Dictionary d;
     for (const auto& w : network_words(lat)) d.add(Pronunciation{w, "", false, 1.0, {w}});
-    HSGenOptions o;
+    SentenceGenOptions o;
     o.count = 200;
     o.quiet = true;
     o.keep_sentences = true;

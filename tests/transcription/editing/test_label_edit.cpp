@@ -344,8 +344,8 @@ TEST(HLEdTool, OptionAndFileErrors) {
             std::string::npos);
 }
 
-TEST(HLEdScript, CommandWordsArgumentsAndDefinitions) {
-  HLEdScript s = parse_hled_script(
+TEST(EditScript, CommandWordsArgumentsAndDefinitions) {
+  EditScript s = parse_edit_script(
       "# comment\nDC L a b\nDC L c\nSB sil\nWB sp\nNB x\nSO\nSP\nDELETE a b\n  R z y\nSO EX\n"
       "FI * a L\nML 3\nDL\n",
       "s.led");
