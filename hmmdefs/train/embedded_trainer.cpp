@@ -223,147 +223,189 @@ std::string EmbeddedTrainer::format_stats() const {
   return out;
 }
 
+// What one update pass keeps across models: the tied structures already
+// updated (each is updated once, by its first user in scan order), the
+// variance floor and the floored-variance counts HTK reports.
+struct EmbeddedTrainer::UpdatePass {
+  std::vector<char> trans_done, state_done, mean_done, var_done;
+  std::vector<double> vfloor;
+  int n_floor = 0, n_floor_mix = 0;
+};
+
 void EmbeddedTrainer::update(Reporter& rep) {
-  const Binding& b = *bind_;
   const fb::UpdateFlags& uf = opts_.update;
-  std::vector<char> trans_done(flat_.trans.size(), 0), state_done(flat_.states.size(), 0),
-      mean_done(flat_.n_mean_vecs, 0), var_done(flat_.n_var_vecs, 0);
+  UpdatePass pass;
+  pass.trans_done.assign(flat_.trans.size(), 0);
+  pass.state_done.assign(flat_.states.size(), 0);
+  pass.mean_done.assign(flat_.n_mean_vecs, 0);
+  pass.var_done.assign(flat_.n_var_vecs, 0);
   // Variance floor: the varFloor1 macro if there is one, else -v.
-  std::vector<double> vfloor(flat_.dim, opts_.min_var);
+  pass.vfloor.assign(flat_.dim, opts_.min_var);
   if (const ParamVec* vf = hs_.var_floor(1)) {
     if (vf->size() != flat_.dim)
       raise(7023, strf("SetVFloor: Macro varFloor1 has vector size %d, should be %d", vf->size(),
                        flat_.dim));
-    for (int k = 0; k < flat_.dim; ++k) vfloor[k] = vf->v[k];
+    for (int k = 0; k < flat_.dim; ++k) pass.vfloor[k] = vf->v[k];
   }
-  int n_floor = 0, n_floor_mix = 0;
-  const int dim = flat_.dim;
   for (size_t mi = 0; mi < flat_.models.size(); ++mi) {
-    const int px = static_cast<int>(mi + 1);
     const fb::FlatModel& fm = flat_.models[mi];
-    HmmDef& h = *b.models[mi];
     const int64_t n = totals_.examples(mi);
     if (n < opts_.min_examples)
-      rep.warning(2331, strf("UpdateModels: %s[%d] copied: only %d egs\n", fm.name.c_str(), px,
-                             static_cast<int>(n)));
+      rep.warning(2331, strf("UpdateModels: %s[%d] copied: only %d egs\n", fm.name.c_str(),
+                             static_cast<int>(mi + 1), static_cast<int>(n)));
     if (!(n >= opts_.min_examples && n > 0)) continue;
-    // Transitions.
-    if (uf.trans && !trans_done[fm.trans]) {
-      trans_done[fm.trans] = 1;
-      const int N = flat_.trans[fm.trans].n;
-      const size_t off = layout_.trans_off[fm.trans];
-      TransMat& tm = *b.trans[fm.trans];
-      for (int i = 1; i < N; ++i) {
-        const double occi = totals_.value(off + i - 1);
-        if (occi > 0.0) {
-          for (int j = 2; j <= N; ++j) {
-            const double x = totals_.value(off + N + (i - 1) * N + (j - 1)) / occi;
-            tm.set_prob(i - 1, j - 1, x);
-          }
-        } else {
-          rep.warning(2326, strf("UpdateTrans: Model %d[%s]: no transitions out of state %d", px,
-                                 fm.name.c_str(), i));
-        }
-      }
-    }
-    // Mixture weights.
-    if (flat_.max_mix > 1 && uf.weights) {
-      for (size_t si = 0; si < fm.states.size(); ++si) {
-        const int s = fm.states[si];
-        if (state_done[s]) continue;
-        state_done[s] = 1;
-        const size_t off = layout_.state_off[s];
-        const double occi = totals_.value(off);
-        StreamElem& se = b.states[s]->streams[0];
-        if (!(occi > 0)) {
-          rep.warning(2330, strf("UpdateWeights: Model %d[%s]: no use of mixtures in %d.%d", px,
-                                 fm.name.c_str(), static_cast<int>(si + 2), 1));
-          continue;
-        }
-        for (int m = 0; m < se.num_mix(); ++m) {
-          double x = totals_.value(off + 1 + m) / occi;
-          if (x > 1.0) {
-            if (x > 1.001)
-              raise(2393, strf("UpdateWeights: Model %d[%s]: mix too big in %d.%d.%d %5.5f", px,
-                               fm.name.c_str(), static_cast<int>(si + 2), 1, m + 1, x));
-            x = 1.0;
-          }
-          se.mix[m].weight = static_cast<float>(x > MINMIX ? x : 0.0);
-        }
-        if (opts_.mix_weight_floor > 0.0) {
-          // HTK's FloorMixes, in single precision as HTK.
-          const float floor = static_cast<float>(opts_.mix_weight_floor);
-          float sum = 0, fsum = 0;
-          for (auto& me : se.mix) {
-            if (me.weight > floor) sum += me.weight;
-            else fsum += floor, me.weight = floor;
-          }
-          if (fsum > 1.0f) raise(2327, "FloorMixes: Floor sum too large");
-          if (fsum != 0.0f) {
-            if (sum == 0.0f) raise(2328, "FloorMixes: No mixture weights above floor");
-            const float scale = (1.0f - fsum) / sum;
-            for (auto& me : se.mix)
-              if (me.weight > floor) me.weight *= scale;
-          }
-        }
-      }
-    }
-    // Variances, then means (HTK's order: the variance update uses the
-    // mean statistics before the mean moves).
-    for (int pass = 0; pass < 2; ++pass) {
-      const bool vars = pass == 0;
-      if (vars ? !uf.vars : !uf.means) continue;
-      for (size_t si = 0; si < fm.states.size(); ++si) {
-        const fb::FlatState& st = flat_.states[fm.states[si]];
-        StreamElem& se = b.states[fm.states[si]]->streams[0];
-        for (int m = 0; m < st.n_comp; ++m) {
-          if (!(se.mix[m].weight > MINMIX)) continue;
-          const int g = flat_.comps[st.first_comp + m].gauss;
-          const int u = flat_.gauss_mean[g], v = flat_.gauss_var[g];
-          const size_t uo = layout_.mean_off[u], vo = layout_.var_off[v];
-          if (vars) {
-            if (var_done[v]) continue;
-            var_done[v] = 1;
-            const double occ = totals_.value(vo);
-            if (!(occ > 0.0)) {
-              rep.warning(2330, strf("UpdateVars: Model %d[%s]: no use of variance %d.%d.%d", px,
-                                     fm.name.c_str(), static_cast<int>(si + 2), 1, m + 1));
-              continue;
-            }
-            const double mocc = totals_.value(uo);
-            const bool shared = b.var_users[v] > 1 || !uf.means || mean_done[u] || mocc <= 0.0;
-            bool floored = false;
-            ParamVec& var = *b.var_vecs[v];
-            for (int k = 0; k < dim; ++k) {
-              const double md = shared ? 0.0 : totals_.value(uo + 1 + k) / mocc;
-              double x = totals_.value(vo + 1 + k) / occ - md * md;
-              if (x < vfloor[k]) x = vfloor[k], ++n_floor, floored = true;
-              var.v[k] = static_cast<float>(x);
-            }
-            if (floored) ++n_floor_mix;
-          } else {
-            if (mean_done[u]) continue;
-            mean_done[u] = 1;
-            const double occ = totals_.value(uo);
-            if (!(occ > 0.0)) {
-              rep.warning(2330, strf("UpdateMeans: Model %d[%s]: no use of mean %d.%d.%d", px,
-                                     fm.name.c_str(), static_cast<int>(si + 2), 1, m + 1));
-              continue;
-            }
-            ParamVec& mean = *b.mean_vecs[u];
-            for (int k = 0; k < dim; ++k)
-              mean.v[k] = static_cast<float>(mean.v[k] + totals_.value(uo + 1 + k) / occ);
-          }
-        }
-      }
-    }
-    if (uf.means || uf.vars)
+    if (uf.trans) update_trans(mi, pass, rep);
+    if (flat_.max_mix > 1 && uf.weights) update_weights(mi, pass, rep);
+    // Variances before means: the variance update uses the mean
+    // statistics before the mean moves (HTK's order).
+    if (uf.vars) update_vars(mi, pass, rep);
+    if (uf.means) update_means(mi, pass, rep);
+    if (uf.means || uf.vars) {
+      HmmDef& h = *bind_->models[mi];
       for (int i = 1; i + 1 < h.num_states; ++i)
         for (auto& me : h.states[i]->streams[0].mix) fix_gconst(*me.pdf);
+    }
   }
-  if (rep.tracing(1) && n_floor > 0)
-    rep.printf("Total %d floored variance elements in %d different mixes\n", n_floor,
-               n_floor_mix);
+  if (rep.tracing(1) && pass.n_floor > 0)
+    rep.printf("Total %d floored variance elements in %d different mixes\n", pass.n_floor,
+               pass.n_floor_mix);
+}
+
+// HTK's UpdateTrans: a_ij = transition count / occupation of state i.
+void EmbeddedTrainer::update_trans(size_t mi, UpdatePass& pass, Reporter& rep) {
+  const fb::FlatModel& fm = flat_.models[mi];
+  if (pass.trans_done[fm.trans]) return;
+  pass.trans_done[fm.trans] = 1;
+  const int N = flat_.trans[fm.trans].n;
+  const size_t off = layout_.trans_off[fm.trans];
+  TransMat& tm = *bind_->trans[fm.trans];
+  for (int i = 1; i < N; ++i) {
+    const double occi = totals_.value(off + i - 1);
+    if (occi > 0.0) {
+      for (int j = 2; j <= N; ++j) {
+        const double x = totals_.value(off + N + (i - 1) * N + (j - 1)) / occi;
+        tm.set_prob(i - 1, j - 1, x);
+      }
+    } else {
+      rep.warning(2326, strf("UpdateTrans: Model %d[%s]: no transitions out of state %d",
+                             static_cast<int>(mi + 1), fm.name.c_str(), i));
+    }
+  }
+}
+
+// HTK's UpdateWeights: c_m = component occupation / state occupation, then
+// FloorMixes.
+void EmbeddedTrainer::update_weights(size_t mi, UpdatePass& pass, Reporter& rep) {
+  const fb::FlatModel& fm = flat_.models[mi];
+  const int px = static_cast<int>(mi + 1);
+  for (size_t si = 0; si < fm.states.size(); ++si) {
+    const int s = fm.states[si];
+    if (pass.state_done[s]) continue;
+    pass.state_done[s] = 1;
+    const size_t off = layout_.state_off[s];
+    const double occi = totals_.value(off);
+    StreamElem& se = bind_->states[s]->streams[0];
+    if (!(occi > 0)) {
+      rep.warning(2330, strf("UpdateWeights: Model %d[%s]: no use of mixtures in %d.%d", px,
+                             fm.name.c_str(), static_cast<int>(si + 2), 1));
+      continue;
+    }
+    for (int m = 0; m < se.num_mix(); ++m) {
+      double x = totals_.value(off + 1 + m) / occi;
+      if (x > 1.0) {
+        if (x > 1.001)
+          raise(2393, strf("UpdateWeights: Model %d[%s]: mix too big in %d.%d.%d %5.5f", px,
+                           fm.name.c_str(), static_cast<int>(si + 2), 1, m + 1, x));
+        x = 1.0;
+      }
+      se.mix[m].weight = static_cast<float>(x > MINMIX ? x : 0.0);
+    }
+    if (opts_.mix_weight_floor > 0.0) floor_mixes(se);
+  }
+}
+
+// HTK's FloorMixes, in single precision as HTK: weights below the floor are
+// raised to it and the others scaled so that they still sum to 1.
+void EmbeddedTrainer::floor_mixes(StreamElem& se) const {
+  const float floor = static_cast<float>(opts_.mix_weight_floor);
+  float sum = 0, fsum = 0;
+  for (auto& me : se.mix) {
+    if (me.weight > floor) sum += me.weight;
+    else fsum += floor, me.weight = floor;
+  }
+  if (fsum > 1.0f) raise(2327, "FloorMixes: Floor sum too large");
+  if (fsum == 0.0f) return;
+  if (sum == 0.0f) raise(2328, "FloorMixes: No mixture weights above floor");
+  const float scale = (1.0f - fsum) / sum;
+  for (auto& me : se.mix)
+    if (me.weight > floor) me.weight *= scale;
+}
+
+// Calls f(state position, component number, gaussian index) for each used
+// component (weight > MINMIX) of model mi's states, in HTK's order.
+template <class F>
+void EmbeddedTrainer::for_used_components(size_t mi, F f) const {
+  const fb::FlatModel& fm = flat_.models[mi];
+  for (size_t si = 0; si < fm.states.size(); ++si) {
+    const fb::FlatState& st = flat_.states[fm.states[si]];
+    const StreamElem& se = bind_->states[fm.states[si]]->streams[0];
+    for (int m = 0; m < st.n_comp; ++m)
+      if (se.mix[m].weight > MINMIX) f(static_cast<int>(si), m, flat_.comps[st.first_comp + m].gauss);
+  }
+}
+
+// HTK's UpdateVars: the second-order sums around the old mean, corrected
+// by the mean's own shift unless the variance is tied (or the mean is not
+// updated), then floored.
+void EmbeddedTrainer::update_vars(size_t mi, UpdatePass& pass, Reporter& rep) {
+  const fb::FlatModel& fm = flat_.models[mi];
+  const int dim = flat_.dim;
+  for_used_components(mi, [&](int si, int m, int g) {
+    const int u = flat_.gauss_mean[g], v = flat_.gauss_var[g];
+    if (pass.var_done[v]) return;
+    pass.var_done[v] = 1;
+    const size_t uo = layout_.mean_off[u], vo = layout_.var_off[v];
+    const double occ = totals_.value(vo);
+    if (!(occ > 0.0)) {
+      rep.warning(2330, strf("UpdateVars: Model %d[%s]: no use of variance %d.%d.%d",
+                             static_cast<int>(mi + 1), fm.name.c_str(), si + 2, 1, m + 1));
+      return;
+    }
+    const double mocc = totals_.value(uo);
+    const bool shared =
+        bind_->var_users[v] > 1 || !opts_.update.means || pass.mean_done[u] || mocc <= 0.0;
+    bool floored = false;
+    ParamVec& var = *bind_->var_vecs[v];
+    for (int k = 0; k < dim; ++k) {
+      const double md = shared ? 0.0 : totals_.value(uo + 1 + k) / mocc;
+      double x = totals_.value(vo + 1 + k) / occ - md * md;
+      if (x < pass.vfloor[k]) x = pass.vfloor[k], ++pass.n_floor, floored = true;
+      var.v[k] = static_cast<float>(x);
+    }
+    if (floored) ++pass.n_floor_mix;
+  });
+}
+
+// HTK's UpdateMeans: the old mean plus the occupation-weighted mean of the
+// frames' offsets from it.
+void EmbeddedTrainer::update_means(size_t mi, UpdatePass& pass, Reporter& rep) {
+  const fb::FlatModel& fm = flat_.models[mi];
+  const int dim = flat_.dim;
+  for_used_components(mi, [&](int si, int m, int g) {
+    const int u = flat_.gauss_mean[g];
+    if (pass.mean_done[u]) return;
+    pass.mean_done[u] = 1;
+    const size_t uo = layout_.mean_off[u];
+    const double occ = totals_.value(uo);
+    if (!(occ > 0.0)) {
+      rep.warning(2330, strf("UpdateMeans: Model %d[%s]: no use of mean %d.%d.%d",
+                             static_cast<int>(mi + 1), fm.name.c_str(), si + 2, 1, m + 1));
+      return;
+    }
+    ParamVec& mean = *bind_->mean_vecs[u];
+    for (int k = 0; k < dim; ++k)
+      mean.v[k] = static_cast<float>(mean.v[k] + totals_.value(uo + 1 + k) / occ);
+  });
 }
 
 }  // namespace ghtk

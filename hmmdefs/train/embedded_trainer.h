@@ -102,7 +102,16 @@ class EmbeddedTrainer {
 
  private:
   struct Binding;  // flat index -> HmmSet objects
+  struct UpdatePass;
   HtkAccFormat htk_format() const;
+  // update()'s steps for model mi (flat index), at HTK's seams.
+  void update_trans(size_t mi, UpdatePass& pass, Reporter& rep);
+  void update_weights(size_t mi, UpdatePass& pass, Reporter& rep);
+  void floor_mixes(StreamElem& se) const;
+  void update_vars(size_t mi, UpdatePass& pass, Reporter& rep);
+  void update_means(size_t mi, UpdatePass& pass, Reporter& rep);
+  template <class F>
+  void for_used_components(size_t mi, F f) const;
   HmmSet& hs_;
   EmbeddedTrainerOptions opts_;
   fb::FlatSet flat_;
