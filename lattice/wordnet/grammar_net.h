@@ -82,6 +82,19 @@ class Builder {
   CompiledGrammar to_lattice(Net& net, bool compat, Reporter* rep);
 
  private:
+  // make_triloop's steps, at HTK's seams (grammar_triloop.cpp).
+  struct TriName {
+    int l = -1, m = -1, r = -1;  // ids of L-X+R; -1: no context given
+  };
+  struct TriLoop;
+  Node* skip_loop_glue(Node* p, bool begin);
+  TriName split_tri_name(std::string s);
+  void add_tloop_ends(TriLoop& loop);
+  void substitute_variables(TriLoop& loop);
+  bool context_matches(int s, int ctx) const;
+  void fill_join_matrix(TriLoop& loop, bool succ);
+  void make_loop_links(TriLoop& loop, bool succ);
+
   LinkSet* new_set(int size);
   void free_set(LinkSet* ls);
   void resize(LinkSet* ls, int size);
