@@ -190,168 +190,207 @@ double to_base(double base, double v) {
   return v / std::log(base);
 }
 
-// Reads one level (ReadOneLattice). `known` holds the sub-lattices read so
-// far, which L= fields may name.
+// Reads one level (HTK's ReadOneLattice): the header, then the node (I=)
+// and arc (J=) lines, then the start/end checks. `known` holds the
+// sub-lattices read so far, which L= fields may name.
+class LevelReader {
+ public:
+  LevelReader(FieldReader& in, const std::vector<Lattice>& known) : in_(in), known_(known) {}
+
+  Lattice read() {
+    read_header();
+    FieldReader::Kind k;
+    while ((k = in_.next(name_, del_)) != FieldReader::kEnd && k != FieldReader::kDot) {
+      if (k == FieldReader::kNewline) continue;
+      if (name_ == "I") {
+        read_node();
+      } else if (name_ == "J") {
+        read_arc();
+      } else {  // unknown line type: skip the whole line
+        in_.skip(del_);
+        while (in_.next(name_, del_) == FieldReader::kName) in_.skip(del_);
+      }
+    }
+    if (links_left_ != 0 || (nodes_left_ != 0 && nodes_left_ != nn_))
+      in_.fail(8250, strf("%ld Arcs unseen and %ld Nodes unseen", links_left_, nodes_left_));
+    check_start_and_end();
+    return std::move(lat_);
+  }
+
+ private:
+  // Up to the end of the line on which both N and L are known.
+  void read_header() {
+    FieldReader::Kind k;
+    while ((k = in_.next(name_, del_)) != FieldReader::kEnd) {
+      if (k == FieldReader::kNewline) {
+        if (nn_ != 0 && na_ != 0) break;
+        continue;
+      }
+      if (k == FieldReader::kDot) in_.fail(8250, "Field name expected");
+      read_header_field();
+    }
+    if (k == FieldReader::kEnd) in_.fail(8250, "Premature end of lattice file before header");
+    if (lat_.base < 0) in_.fail(8251, "Illegal log base in lattice");
+    if (nn_ < 0 || na_ < 0) in_.fail(8250, "Negative node or link count");
+    lat_.nodes.assign(nn_, SlfNode());
+    lat_.links.assign(na_, SlfLink());
+    node_seen_.assign(nn_, false);
+    link_seen_.assign(na_, false);
+    nodes_left_ = nn_;
+    links_left_ = na_;
+  }
+
+  void read_header_field() {
+    const std::string& n = name_;
+    if (n == "N") nn_ = in_.integer('N', del_);
+    else if (n == "L") na_ = in_.integer('L', del_);
+    else if (n == "VERSION") lat_.version = in_.value();
+    else if (n == "UTTERANCE") lat_.utterance = in_.value();
+    else if (n == "SUBLAT") lat_.sublat_name = in_.value();
+    else if (n == "vocab") lat_.vocab = in_.value();
+    else if (n == "hmms") lat_.hmms = in_.value();
+    else if (n == "lmname") lat_.lmname = in_.value();
+    else if (n == "wdpenalty") lat_.wdpenalty = in_.real('p', del_);
+    else if (n == "lmscale") lat_.lmscale = in_.real('s', del_);
+    else if (n == "prscale") lat_.prscale = in_.real('s', del_);
+    else if (n == "acscale") lat_.acscale = in_.real('a', del_);
+    else if (n == "base") lat_.base = in_.real('b', del_);
+    else if (n == "tscale") lat_.tscale = in_.real('t', del_);
+    else in_.skip(del_);
+  }
+
+  void read_node() {
+    long n = in_.integer('I', del_);
+    if (n < 0 || n >= nn_) in_.fail(8251, strf("Lattice does not contain node %ld", n));
+    if (node_seen_[n]) in_.fail(8251, strf("Duplicate info for node %ld", n));
+    SlfNode& node = lat_.nodes[n];
+    while (in_.next(name_, del_) == FieldReader::kName) {
+      switch (name_[0]) {
+        case 't':
+          node.time = in_.real('t', del_) * lat_.tscale;
+          lat_.has_times = true;
+          break;
+        case 'W':
+          node.word = in_.value();
+          node.sublat.reset();
+          break;
+        case 's':
+          node.tag = in_.value();
+          lat_.has_tags = true;
+          break;
+        case 'L':
+          node.sublat = sublattice_name(in_.value());
+          break;
+        case 'v':
+          node.variant = static_cast<int>(in_.integer('v', del_));
+          lat_.has_variants = true;
+          break;
+        default:
+          in_.skip(del_);
+      }
+    }
+    if (node.sublat || node.word != "!NULL") words_on_links_ = false;
+    node_seen_[n] = true;
+    --nodes_left_;
+  }
+
+  // An L= name: one of the sub-lattices read before this one.
+  std::string sublattice_name(const std::string& sub) const {
+    if (sub == lat_.sublat_name && !sub.empty())
+      in_.fail(8253, strf("Circular sub-lattice reference to %s", sub.c_str()));
+    if (std::none_of(known_.begin(), known_.end(),
+                     [&](const Lattice& l) { return l.sublat_name == sub; }))
+      in_.fail(8253, strf("SUBLAT %s not found", sub.c_str()));
+    return sub;
+  }
+
+  void read_arc() {
+    const int item_line = in_.line();
+    long n = in_.integer('J', del_);
+    if (n < 0 || n >= na_) in_.fail(8251, strf("Lattice does not contain arc %ld", n));
+    if (link_seen_[n]) in_.fail(8251, strf("Duplicate info for arc %ld", n));
+    SlfLink& link = lat_.links[n];
+    long s = -1, e = -1;
+    int v = -1;
+    std::optional<std::string> word;
+    while (in_.next(name_, del_) == FieldReader::kName) {
+      switch (name_[0]) {
+        case 'S': s = node_number('S', "start"); break;
+        case 'E': e = node_number('E', "end"); break;
+        case 'W': word = in_.value(); break;
+        case 'v':
+          v = static_cast<int>(in_.integer('v', del_));
+          lat_.has_variants = true;
+          break;
+        case 'a':
+          link.acoustic = from_base(lat_.base, in_.real('a', del_));
+          lat_.has_acoustic = true;
+          break;
+        case 'l':
+          link.lm = from_base(lat_.base, in_.real('l', del_));
+          lat_.has_lm = true;
+          break;
+        case 'r':
+          link.pron = from_base(lat_.base, in_.real('r', del_));
+          lat_.has_pron = true;
+          break;
+        case 'd':
+          link.align = in_.value();
+          lat_.has_align = true;
+          break;
+        default:
+          in_.skip(del_);
+      }
+    }
+    if (s < 0 || e < 0 || (!word && words_on_links_))
+      in_.fail_at(item_line, 8250, strf("Need to know S,E [and W] for arc %ld", n));
+    link.start = static_cast<int>(s);
+    link.end = static_cast<int>(e);
+    // Words on arcs (HTK's HLAT_ALABS) name the arc's end node.
+    SlfNode& end = lat_.nodes[e];
+    if (words_on_links_ && end.is_null()) {
+      end.word = *word;
+      end.variant = v;
+    }
+    if (word && end.word != *word)
+      in_.fail_at(item_line, 8251,
+                  strf("Lattice arc (%ld) W field (%s) different from node (%s)", n,
+                       word->c_str(), end.word.c_str()));
+    link_seen_[n] = true;
+    --links_left_;
+  }
+
+  long node_number(char field, const char* which) {
+    const long x = in_.integer(field, del_);
+    if (x < 0 || x >= nn_) in_.fail(8251, strf("Lattice does not contain %s node %ld", which, x));
+    return x;
+  }
+
+  void check_start_and_end() const {
+    std::vector<int> npred(nn_, 0), nsucc(nn_, 0);
+    for (const auto& l : lat_.links) {
+      ++nsucc[l.start];
+      ++npred[l.end];
+    }
+    long starts = std::count(npred.begin(), npred.end(), 0);
+    long ends = std::count(nsucc.begin(), nsucc.end(), 0);
+    if (starts != 1) in_.fail(8252, strf("Lattice has %ld start nodes", starts));
+    if (ends != 1) in_.fail(8252, strf("Lattice has %ld end nodes", ends));
+  }
+
+  FieldReader& in_;
+  const std::vector<Lattice>& known_;
+  Lattice lat_;
+  std::string name_;
+  char del_ = '=';
+  long nn_ = 0, na_ = 0;                    // N=, L=
+  std::vector<bool> node_seen_, link_seen_;
+  long nodes_left_ = 0, links_left_ = 0;
+  bool words_on_links_ = true;  // HTK's HLAT_ALABS: no node has named a word yet
+};
+
 Lattice read_one(FieldReader& in, const std::vector<Lattice>& known) {
-  Lattice lat;
-  long nn = 0, na = 0;
-  std::string name;
-  char del = '=';
-  FieldReader::Kind k;
-  // Header: up to the end of the line on which both N and L are known.
-  while ((k = in.next(name, del)) != FieldReader::kEnd) {
-    if (k == FieldReader::kNewline) {
-      if (nn != 0 && na != 0) break;
-      continue;
-    }
-    if (k == FieldReader::kDot) in.fail(8250, "Field name expected");
-    if (name == "N") nn = in.integer('N', del);
-    else if (name == "L") na = in.integer('L', del);
-    else if (name == "VERSION") lat.version = in.value();
-    else if (name == "UTTERANCE") lat.utterance = in.value();
-    else if (name == "SUBLAT") lat.sublat_name = in.value();
-    else if (name == "vocab") lat.vocab = in.value();
-    else if (name == "hmms") lat.hmms = in.value();
-    else if (name == "lmname") lat.lmname = in.value();
-    else if (name == "wdpenalty") lat.wdpenalty = in.real('p', del);
-    else if (name == "lmscale") lat.lmscale = in.real('s', del);
-    else if (name == "prscale") lat.prscale = in.real('s', del);
-    else if (name == "acscale") lat.acscale = in.real('a', del);
-    else if (name == "base") lat.base = in.real('b', del);
-    else if (name == "tscale") lat.tscale = in.real('t', del);
-    else in.skip(del);
-  }
-  if (k == FieldReader::kEnd) in.fail(8250, "Premature end of lattice file before header");
-  if (lat.base < 0) in.fail(8251, "Illegal log base in lattice");
-  if (nn < 0 || na < 0) in.fail(8250, "Negative node or link count");
-
-  lat.nodes.assign(nn, SlfNode());
-  lat.links.assign(na, SlfLink());
-  std::vector<bool> node_seen(nn, false), link_seen(na, false);
-  long nodes_left = nn, links_left = na;
-  bool words_on_links = true;  // HTK's HLAT_ALABS: no node has named a word yet
-  std::set<std::string> refs;
-
-  while ((k = in.next(name, del)) != FieldReader::kEnd && k != FieldReader::kDot) {
-    if (k == FieldReader::kNewline) continue;
-    if (name == "I") {
-      long n = in.integer('I', del);
-      if (n < 0 || n >= nn) in.fail(8251, strf("Lattice does not contain node %ld", n));
-      if (node_seen[n]) in.fail(8251, strf("Duplicate info for node %ld", n));
-      SlfNode& node = lat.nodes[n];
-      while (in.next(name, del) == FieldReader::kName) {
-        switch (name[0]) {
-          case 't':
-            node.time = in.real('t', del) * lat.tscale;
-            lat.has_times = true;
-            break;
-          case 'W':
-            node.word = in.value();
-            node.sublat.reset();
-            break;
-          case 's':
-            node.tag = in.value();
-            lat.has_tags = true;
-            break;
-          case 'L': {
-            std::string sub = in.value();
-            if (sub == lat.sublat_name && !sub.empty())
-              in.fail(8253, strf("Circular sub-lattice reference to %s", sub.c_str()));
-            if (std::none_of(known.begin(), known.end(),
-                             [&](const Lattice& l) { return l.sublat_name == sub; }))
-              in.fail(8253, strf("SUBLAT %s not found", sub.c_str()));
-            node.sublat = sub;
-            break;
-          }
-          case 'v':
-            node.variant = static_cast<int>(in.integer('v', del));
-            lat.has_variants = true;
-            break;
-          default:
-            in.skip(del);
-        }
-      }
-      if (node.sublat || node.word != "!NULL") words_on_links = false;
-      node_seen[n] = true;
-      --nodes_left;
-    } else if (name == "J") {
-      const int item_line = in.line();
-      long n = in.integer('J', del);
-      if (n < 0 || n >= na) in.fail(8251, strf("Lattice does not contain arc %ld", n));
-      if (link_seen[n]) in.fail(8251, strf("Duplicate info for arc %ld", n));
-      SlfLink& link = lat.links[n];
-      long s = -1, e = -1;
-      int v = -1;
-      std::optional<std::string> word;
-      while (in.next(name, del) == FieldReader::kName) {
-        switch (name[0]) {
-          case 'S':
-            s = in.integer('S', del);
-            if (s < 0 || s >= nn) in.fail(8251, strf("Lattice does not contain start node %ld", s));
-            break;
-          case 'E':
-            e = in.integer('E', del);
-            if (e < 0 || e >= nn) in.fail(8251, strf("Lattice does not contain end node %ld", e));
-            break;
-          case 'W':
-            word = in.value();
-            break;
-          case 'v':
-            v = static_cast<int>(in.integer('v', del));
-            lat.has_variants = true;
-            break;
-          case 'a':
-            link.acoustic = from_base(lat.base, in.real('a', del));
-            lat.has_acoustic = true;
-            break;
-          case 'l':
-            link.lm = from_base(lat.base, in.real('l', del));
-            lat.has_lm = true;
-            break;
-          case 'r':
-            link.pron = from_base(lat.base, in.real('r', del));
-            lat.has_pron = true;
-            break;
-          case 'd':
-            link.align = in.value();
-            lat.has_align = true;
-            break;
-          default:
-            in.skip(del);
-        }
-      }
-      if (s < 0 || e < 0 || (!word && words_on_links))
-        in.fail_at(item_line, 8250, strf("Need to know S,E [and W] for arc %ld", n));
-      link.start = static_cast<int>(s);
-      link.end = static_cast<int>(e);
-      SlfNode& end = lat.nodes[e];
-      if (words_on_links && end.is_null()) {
-        end.word = *word;
-        end.variant = v;
-      }
-      if (word && end.word != *word)
-        in.fail_at(item_line, 8251, strf("Lattice arc (%ld) W field (%s) different from node (%s)", n,
-                           word->c_str(), end.word.c_str()));
-      link_seen[n] = true;
-      --links_left;
-    } else {
-      // Unknown line type: skip the whole line.
-      in.skip(del);
-      while (in.next(name, del) == FieldReader::kName) in.skip(del);
-    }
-  }
-  if (links_left != 0 || (nodes_left != 0 && nodes_left != nn))
-    in.fail(8250, strf("%ld Arcs unseen and %ld Nodes unseen", links_left, nodes_left));
-  std::vector<int> npred(nn, 0), nsucc(nn, 0);
-  for (const auto& l : lat.links) {
-    ++nsucc[l.start];
-    ++npred[l.end];
-  }
-  long starts = std::count(npred.begin(), npred.end(), 0);
-  long ends = std::count(nsucc.begin(), nsucc.end(), 0);
-  if (starts != 1) in.fail(8252, strf("Lattice has %ld start nodes", starts));
-  if (ends != 1) in.fail(8252, strf("Lattice has %ld end nodes", ends));
-  return lat;
+  return LevelReader(in, known).read();
 }
 
 // ---------------------------------------------------------------- writing
