@@ -5,6 +5,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "hmmdefs/edit/edit_trace.h"
+#include "hmmdefs/edit/mixture_split.h"
+#include "hmmdefs/edit/tying.h"
 #include "hmmdefs/mmf/hmmlist.h"
 #include "hmmdefs/model/itemlist.h"
 #include "hmmdefs/model/likelihood.h"
@@ -13,58 +16,6 @@
 #include "htkio/base/strings.h"
 
 namespace ghtk {
-
-namespace {
-
-constexpr int T_BID = 0x0007, T_IND = 0x0006, T_DET = 0x0004, T_MAC = 0x0040;
-
-// Deep copies, as HTK's Clone* with sharing off: the copy is no macro and
-// shares nothing.
-VecPtr clone_vec(const VecPtr& v) {
-  if (!v) return nullptr;
-  auto c = std::make_shared<ParamVec>(*v);
-  c->macro.clear();
-  return c;
-}
-
-MixPdfPtr clone_pdf(const MixPdf& p) {
-  auto c = std::make_shared<MixPdf>(p);
-  c->macro.clear();
-  c->mean = clone_vec(p.mean);
-  c->var = clone_vec(p.var);
-  if (p.inv) {
-    c->inv = std::make_shared<TriMat>(*p.inv);
-    c->inv->macro.clear();
-  }
-  return c;
-}
-
-StatePtr clone_state(const StateInfo& s) {
-  auto c = std::make_shared<StateInfo>(s);
-  c->macro.clear();
-  for (StreamElem& se : c->streams)
-    for (MixtureElem& me : se.mix) me.pdf = clone_pdf(*me.pdf);
-  c->weights = clone_vec(s.weights);
-  c->dur = clone_vec(s.dur);
-  return c;
-}
-
-// Gives `name` (type t) to the structure in e's pointer fields.
-MacroEntry& new_macro(HmmSet& hs, char t, const std::string& name, std::string& macro_field) {
-  if (!macro_field.empty())
-    if (MacroEntry* old = hs.find_macro(t, macro_field)) hs.delete_macro(*old);
-  MacroEntry& e = hs.add_macro(t, name, 0);
-  macro_field = name;
-  return e;
-}
-
-void forget_macro(HmmSet& hs, char t, std::string& macro_field) {
-  if (macro_field.empty()) return;
-  if (MacroEntry* m = hs.find_macro(t, macro_field)) hs.delete_macro(*m);
-  macro_field.clear();
-}
-
-}  // namespace
 
 void HmmEditor::skip_space() {
   while (pos_ < text_->size() && std::isspace(static_cast<unsigned char>((*text_)[pos_]))) ++pos_;
@@ -165,11 +116,7 @@ void HmmEditor::edit_trans(bool adding) {
   if (rep_.tracing(T_BID)) rep_.printf(" %cT: %d transP matrices adjusted\n", adding ? 'A' : 'R', nedit);
 }
 
-// MU: HTK's MixUpCommand. A component is split into two with half its
-// weight and means moved by +-0.2 standard deviations. The one split is
-// the heaviest, counting weight minus the times it was split already, and
-// components whose gConst is over 4 deviations below the set's mean are
-// avoided.
+// MU [+]n {items}: the arguments, then mixture_split does the work.
 void HmmEditor::mix_up() {
   skip_space();
   int trg;
@@ -188,115 +135,10 @@ void HmmEditor::mix_up() {
     rep_.warning(2631, "MixUpCommand: No mixtures to increase!");
     return;
   }
-  // gConst statistics over the distinct Gaussians (HTK's SetGCStats).
-  fix_all_gconsts(hs_);
-  double sum = 0, sumsq = 0;
-  int count = 0;
-  {
-    std::unordered_set<const MixPdf*> seen;
-    for (const HmmDef* h : hs_.physical_hmms())
-      for (int i = 1; i + 1 < h->num_states; ++i)
-        for (const StreamElem& se : h->states[i]->streams)
-          for (const MixtureElem& me : se.mix)
-            if (seen.insert(me.pdf.get()).second) {
-              const float x = me.pdf->gconst;
-              sum += x;
-              sumsq += x * x;  // a float product, as in HTK
-              ++count;
-            }
-  }
-  const float mean_gc = static_cast<float>(sum / count);
-  const float std_gc = static_cast<float>(std::sqrt(sumsq / count - mean_gc * mean_gc));
-  if (rep_.tracing(T_IND)) rep_.printf("  Mean GC = %f, Std Dev GC = %f\n", mean_gc, std_gc);
-  const float gthresh = static_cast<float>(mean_gc - 4.0 * std_gc);
-
-  std::unordered_map<const MixPdf*, int> splits;  // HTK keeps this in the hook
-  auto heaviest = [&](const std::string& hname, std::vector<MixtureElem>& me, int M) {
-    int maxm = 0;
-    float max = 0;
-    for (int m = 0; m < M; ++m) {
-      const MixPdf* mp = me[m].pdf.get();
-      int& hook = splits[mp];
-      float w = me[m].weight - hook;
-      if (hook < 5000 && mp->gconst < gthresh) {
-        w -= 5000.0f;
-        hook = 5000;
-        rep_.warning(2637, strf("HeaviestMix: mix %d in %s has v.small gConst [%f]", m + 1,
-                                hname.c_str(), mp->gconst));
-      }
-      if (m == 0 || w > max) max = w, maxm = m;
-    }
-    if (me[maxm].weight <= MINMIX) raise(2697, "HeaviestMix:  heaviest mix is defunct!");
-    if (rep_.tracing(T_DET))
-      rep_.printf("               : Split %d (weight=%.3f, count=%d, score=%.3f)\n", maxm + 1,
-                  me[maxm].weight, splits[me[maxm].pdf.get()], max);
-    return maxm;
-  };
-  auto split = [&](const MixtureElem& mi, MixtureElem& m1, MixtureElem& m2) {
-    const int count2 = splits[mi.pdf.get()] + 1;
-    m1.pdf = clone_pdf(*mi.pdf);
-    m2.pdf = clone_pdf(*mi.pdf);
-    m1.weight = m2.weight = static_cast<float>(mi.weight / 2.0);
-    splits[m1.pdf.get()] = splits[m2.pdf.get()] = count2;
-    const int n = mi.pdf->mean->size();
-    for (int k = 0; k < n; ++k) {
-      const float x =
-          static_cast<float>(std::sqrt(static_cast<double>(mi.pdf->var->v[k])) * static_cast<double>(0.2f));
-      m1.pdf->mean->v[k] += x;
-      m2.pdf->mean->v[k] -= x;
-    }
-  };
-
-  std::unordered_set<const StreamElem*> done;
-  int totm = 0, totM = 0;
-  for (const Item& it : l.items) {
-    StreamElem& ste = it.stream_elem();
-    if (!done.insert(&ste).second) continue;
-    const std::string& hname = it.hmm->name;
-    const int M = ste.num_mix();
-    for (const MixtureElem& me : ste.mix) splits[me.pdf.get()] = 0;
-    for (const MixtureElem& me : ste.mix)
-      if (me.pdf->ckind != CovKind::Diag && me.pdf->ckind != CovKind::InvDiag)
-        raise(2640, "MixUpCommand: only diagonal covariances are supported");
-    int defunct = 0;
-    for (const MixtureElem& me : ste.mix) defunct += me.weight <= MINMIX ? 1 : 0;
-    const int m = trg < 0 ? M - trg : trg;
-    int n2fix = 0;
-    if (m > M - defunct) {
-      n2fix = std::min(m - M + defunct, defunct);
-      for (int c = 0; c < n2fix; ++c) {  // HTK's FixDefunctMix
-        int l2 = 0;
-        while (l2 < M && !(ste.mix[l2].weight <= MINMIX)) ++l2;
-        const int h = heaviest(hname, ste.mix, M);
-        MixtureElem m1, m2;
-        split(ste.mix[h], m1, m2);
-        ste.mix[h] = m1;
-        ste.mix[l2 < M ? l2 : M - 1] = m2;
-      }
-    }
-    if (rep_.tracing(T_IND)) {
-      if (n2fix > 0) rep_.printf("  %12s : mixup %d -> %d (%d defunct restored)\n", hname.c_str(), M, m, n2fix);
-      else rep_.printf("  %12s : mixup %d -> %d\n", hname.c_str(), M, m);
-    }
-    if (m > M) {  // HTK's UpMix
-      std::vector<MixtureElem> me(ste.mix);
-      me.resize(m);
-      for (int c = M; c < m; ++c) {
-        const int h = heaviest(hname, me, c);
-        MixtureElem m1, m2;
-        split(me[h], m1, m2);
-        me[h] = m1;
-        me[c] = m2;
-      }
-      ste.mix = std::move(me);
-    }
-    totm += m;
-    totM += M;
-  }
-  if (rep_.tracing(T_BID)) rep_.printf(" MU: Number of mixes increased from %d to %d\n", totM, totm);
+  ghtk::mix_up(hs_, l, trg, rep_);
 }
 
-// TI: HTK's TieCommand and its Tie* functions.
+// TI macro {items}: the arguments, then tying does the work.
 void HmmEditor::tie() {
   const std::string name = read_string("TI macro name");
   if (name.size() > 20) rep_.warning(2639, strf("TieCommand: %s is rather long for a macro name!", name.c_str()));
@@ -306,88 +148,10 @@ void HmmEditor::tie() {
     rep_.warning(2631, strf("ApplyTie: Macro %s has nothing to tie of type %c", name.c_str(), l.type));
     return;
   }
-  const Item& first = l.items.front();
-  int use = 0;
-  switch (l.type) {
-    case 's': {
-      // The typical state: largest sum of gConsts (defunct mixes -200).
-      const Item* best = nullptr;
-      double gmax = LZERO;
-      for (const Item& it : l.items) {
-        const StreamElem& se = it.state_info().streams[0];
-        float gsum = 0;
-        for (const MixtureElem& me : se.mix) gsum += me.weight > MINMIX ? me.pdf->gconst : -200.0f;
-        if (gsum > gmax) gmax = gsum, best = &it;
-      }
-      if (!best) {
-        rep_.warning(2638, strf("TypicalState: No typical state for %s", name.c_str()));
-        best = &first;
-      }
-      StatePtr ts = best->hmm->states[best->state - 1];
-      new_macro(hs_, 's', name, ts->macro).state = ts;
-      for (const Item& it : l.items) it.hmm->states[it.state - 1] = ts;
-      for (const HmmDef* h : hs_.physical_hmms())
-        for (int i = 1; i + 1 < h->num_states; ++i) use += h->states[i] == ts ? 1 : 0;
-      break;
-    }
-    case 't': {
-      TransPtr t = first.hmm->trans;
-      new_macro(hs_, 't', name, t->macro).trans = t;
-      for (const Item& it : l.items) it.hmm->trans = t;
-      for (const HmmDef* h : hs_.physical_hmms()) use += h->trans == t ? 1 : 0;
-      break;
-    }
-    case 'm': {
-      MixPdfPtr p = first.mix_elem().pdf;
-      new_macro(hs_, 'm', name, p->macro).mix = p;
-      use = 1;
-      for (size_t k = 1; k < l.items.size(); ++k) {
-        MixtureElem& me = l.items[k].mix_elem();
-        if (me.pdf != p) me.pdf = p, ++use;
-      }
-      break;
-    }
-    case 'u': {
-      VecPtr t = first.mix_elem().pdf->mean;
-      new_macro(hs_, 'u', name, t->macro).vec = t;
-      use = 1;
-      for (size_t k = 1; k < l.items.size(); ++k) {
-        MixPdf& mp = *l.items[k].mix_elem().pdf;
-        if (mp.mean == t) continue;
-        if (mp.mean->size() != t->size())
-          raise(2630, strf("TieMean: Vector size mismatch %d vs %d", t->size(), mp.mean->size()));
-        for (int i = 0; i < t->size(); ++i) t->v[i] += mp.mean->v[i];
-        mp.mean = t;
-        ++use;
-      }
-      for (float& x : t->v) x /= use;
-      break;
-    }
-    case 'v': {
-      VecPtr t = first.mix_elem().pdf->var;
-      new_macro(hs_, 'v', name, t->macro).vec = t;
-      use = 1;
-      for (size_t k = 1; k < l.items.size(); ++k) {
-        MixPdf& mp = *l.items[k].mix_elem().pdf;
-        if (mp.var == t) continue;
-        if (mp.var->size() != t->size())
-          raise(2630, strf("TieVar: Vector size mismatch %d vs %d", t->size(), mp.var->size()));
-        for (int i = 0; i < t->size(); ++i) t->v[i] = std::max(t->v[i], mp.var->v[i]);
-        mp.var = t;
-        ++use;
-      }
-      break;
-    }
-    default:
-      raise(2640, strf("TieCommand: tying items of type %c is not supported", l.type));
-  }
-  if (rep_.tracing(T_DET | T_MAC))
-    rep_.printf("   Macro: ~%c:%s created for %d/%d items\n", l.type, name.c_str(), use,
-                static_cast<int>(l.items.size()));
+  tie_items(hs_, l, name, rep_);
 }
 
-// UT: HTK's Untie* functions: each item gets its own copy while others
-// still use the macro; the last user keeps it, no longer as a macro.
+// UT {items}.
 void HmmEditor::untie() {
   if (rep_.tracing(T_BID | T_MAC)) rep_.print("\nUT {}\n Untie previously tied structures\n");
   ItemList l = parse_item_list(*text_, pos_, hs_, ' ');
@@ -395,74 +159,7 @@ void HmmEditor::untie() {
     rep_.warning(2631, "UntieCommand: No items to untie");
     return;
   }
-  // Uses of each macro structure, counted as HTK counts them.
-  std::unordered_map<const void*, int> uses;
-  std::unordered_set<const StateInfo*> seen_s;
-  std::unordered_set<const MixPdf*> seen_m;
-  for (const HmmDef* h : hs_.physical_hmms()) {
-    ++uses[h->trans.get()];
-    for (int i = 1; i + 1 < h->num_states; ++i) {
-      const StateInfo* si = h->states[i].get();
-      ++uses[si];
-      if (!seen_s.insert(si).second) continue;
-      for (const StreamElem& se : si->streams)
-        for (const MixtureElem& me : se.mix) {
-          ++uses[me.pdf.get()];
-          if (!seen_m.insert(me.pdf.get()).second) continue;
-          ++uses[me.pdf->mean.get()];
-          ++uses[me.pdf->var.get()];
-        }
-    }
-  }
-  auto step = [&](const void* obj, const std::string& macro, char t, auto&& do_clone,
-                  std::string& macro_field) {
-    if (macro.empty()) return;  // not a macro: HTK's use count is 0
-    int& nu = uses[obj];
-    if (nu == 1) forget_macro(hs_, t, macro_field);
-    else if (nu > 1) do_clone(), --nu;
-  };
-  switch (l.type) {
-    case 's':
-      for (const Item& it : l.items) {
-        StatePtr& sp = it.hmm->states[it.state - 1];
-        StatePtr orig = sp;
-        step(orig.get(), orig->macro, 's', [&] { sp = clone_state(*orig); }, orig->macro);
-      }
-      break;
-    case 'm':
-      for (const Item& it : l.items) {
-        MixtureElem& me = it.mix_elem();
-        MixPdfPtr orig = me.pdf;
-        step(orig.get(), orig->macro, 'm', [&] { me.pdf = clone_pdf(*orig); }, orig->macro);
-      }
-      break;
-    case 't':
-      for (const Item& it : l.items) {
-        TransPtr orig = it.hmm->trans;
-        step(orig.get(), orig->macro, 't', [&] {
-          it.hmm->trans = std::make_shared<TransMat>(*orig);
-          it.hmm->trans->macro.clear();
-        }, orig->macro);
-      }
-      break;
-    case 'u':
-    case 'v':
-      for (const Item& it : l.items) {
-        MixPdf& mp = *it.mix_elem().pdf;
-        VecPtr& field = l.type == 'u' ? mp.mean : mp.var;
-        VecPtr orig = field;
-        step(orig.get(), orig->macro, l.type, [&] { field = clone_vec(orig); }, orig->macro);
-      }
-      break;
-    case 'h':
-      raise(2640, "UntieCommand: Joined HMMs cannot be untied");
-    case 'p':
-      raise(2640, "UntieCommand: Joined PDF's cannot be untied");
-    default:
-      raise(2640, strf("UntieCommand: Cannot untie %c's", l.type));
-  }
-  if (rep_.tracing(T_BID | T_MAC))
-    rep_.printf(" UT: Untied %d ~%c structures\n", static_cast<int>(l.items.size()), l.type);
+  untie_items(hs_, l, rep_);
 }
 
 // CO: HTK's CompactCommand: models with the same transition matrix and
