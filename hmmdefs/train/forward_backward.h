@@ -77,7 +77,7 @@ class ForwardBackward {
   std::vector<int> min_dur_;  // 1..Q
   int Q_ = 0, T_ = 0;
   const float* obs_ = nullptr;
-  double pr_ = 0.0;
+  double pr_ = 0.0;  // total log likelihood of the utterance (the backward pass's P(O))
   // Beam limits (1..T) and the stored columns.
   std::vector<int> q_lo_, q_hi_;
   std::vector<Column> bcol_, ocol_;
@@ -93,7 +93,7 @@ class ForwardBackward {
   long stamp_ = 0;
   // Forward pass: two alpha columns over all composite states.
   std::vector<double> alpha_, alpha1_;
-  std::vector<double> occt_;
+  std::vector<double> occt_;  // state occupations at time t of the model being accumulated
 };
 
 }  // namespace ghtk::fb

@@ -12,7 +12,7 @@ namespace {
 
 Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderOptions& opt)
     : net_(net), models_(models), opt_(opt) {
-  gc_at_ = opt.gc_records;
+  gc_threshold_ = opt.gc_records;
   scale_ = static_cast<float>(opt.lm_scale);
   wordpen_ = static_cast<float>(opt.word_pen);
   pscale_ = static_cast<float>(opt.pr_scale);
@@ -43,12 +43,12 @@ Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderO
   next_.assign(n + 2, -1);
   prev_.assign(n + 2, -1);
   active_.assign(n, 0);
-  ooo_.assign(n, 0);
+  out_of_order_.assign(n, 0);
   max_.assign(n, LZEROF);
-  wdlk_.assign(n, LZEROF);
+  word_end_like_.assign(n, LZEROF);
   buf_.assign(maxn, null_tok());
   cache_ = models.make_cache();
-  qsa_.reserve(n);
+  active_scores_.reserve(n);
   if (opt.n_toks > 1) {
     ntok_ = opt.n_toks;
     nrel_.assign(total, 1);
@@ -77,9 +77,9 @@ void Decoder::attach(int node) {
   next_[prev_[tail_]] = node;
   prev_[tail_] = node;
   active_[node] = 1;
-  wdlk_[node] = net_.nodes[node].wd0 ? like_to_word(node) : LZEROF;
-  ++nact_;
-  ooo_[node] = 1;
+  word_end_like_[node] = net_.nodes[node].wd0 ? like_to_word(node) : LZEROF;
+  ++num_active_;
+  out_of_order_[node] = 1;
   reorder(node);
 }
 
@@ -88,27 +88,27 @@ void Decoder::detach(int node) {
   next_[prev_[node]] = next_[node];
   prev_[next_[node]] = prev_[node];
   active_[node] = 0;
-  --nact_;
+  --num_active_;
 }
 
 void Decoder::move_to_recent(int node) {
   // The instance that picks the next one to step may move: step from its
   // predecessor instead.
-  if (node == nxt_) nxt_ = prev_[node];
+  if (node == pass_next_) pass_next_ = prev_[node];
   next_[prev_[node]] = next_[node];
   prev_[next_[node]] = prev_[node];
   next_[node] = tail_;
   prev_[node] = prev_[tail_];
   next_[prev_[tail_]] = node;
   prev_[tail_] = node;
-  ooo_[node] = 1;
+  out_of_order_[node] = 1;
 }
 
 // Nodes reached within the frame (word ends, tee models) must come after
 // the node that feeds them.
 void Decoder::reorder(int node) {
-  if (!active_[node] || !ooo_[node]) return;
-  ooo_[node] = 0;
+  if (!active_[node] || !out_of_order_[node]) return;
+  out_of_order_[node] = 0;
   const NetNode& nd = net_.nodes[node];
   const NetLink* l = net_.links_of(nd);
   for (int i = 0; i < nd.num_links; ++i) {
@@ -201,7 +201,7 @@ void Decoder::step_hmm1(int node) {
     }
   }
   if (ex.like > LSMALLF) {
-    double to_word = ex.like + wdlk_[node];
+    double to_word = ex.like + word_end_like_[node];
     if (to_word > word_max_.like) word_max_.like = to_word;
     if (!info_[node].tr0 && opt_.models)
       ex.align = new_align(node, -1, ex.like - ex.lm * scale_, frame_, ex.align);
@@ -274,12 +274,12 @@ void Decoder::step2(int node) {
 }
 
 void Decoder::prune_max_active() {
-  qsa_.clear();
-  for (int n = next_[head_]; n != tail_; n = next_[n]) qsa_.push_back(max_[n]);
+  active_scores_.clear();
+  for (int n = next_[head_]; n != tail_; n = next_[n]) active_scores_.push_back(max_[n]);
   const size_t m = static_cast<size_t>(opt_.max_active);
-  if (qsa_.size() < m + 1) return;
-  std::nth_element(qsa_.begin(), qsa_.begin() + m, qsa_.end(), std::greater<float>());
-  float thresh = qsa_[m];
+  if (active_scores_.size() < m + 1) return;
+  std::nth_element(active_scores_.begin(), active_scores_.begin() + m, active_scores_.end(), std::greater<float>());
+  float thresh = active_scores_[m];
   if (!(thresh > LSMALLF)) return;
   for (int n = next_[head_]; n != tail_;) {
     int nx = next_[n];
@@ -298,9 +298,9 @@ void Decoder::external_pass() {
       detach(n);
       n = nx;
     } else {
-      nxt_ = n;
+      pass_next_ = n;
       step2(n);
-      n = next_[nxt_];
+      n = next_[pass_next_];
     }
   }
 }
@@ -314,11 +314,11 @@ void Decoder::start() {
   aligns_.clear();
   alts_.clear();
   rel_pool_.clear();
-  gc_at_ = opt_.gc_records;
+  gc_threshold_ = opt_.gc_records;
   emitted_ = -1;
   frame_ = 0;
-  nact_ = 0;
-  tact_ = 0;
+  num_active_ = 0;
+  total_active_ = 0;
   attach(net_.initial);
   Tok& t = toks(net_.initial)[0];
   t.like = 0.0;
@@ -333,7 +333,7 @@ void Decoder::start() {
 void Decoder::process(const float* frame) {
   ++frame_;
   obs_ = frame;
-  if (opt_.max_active > 0 && nact_ > opt_.max_active) prune_max_active();
+  if (opt_.max_active > 0 && num_active_ > opt_.max_active) prune_max_active();
   gen_max_ = word_max_ = null_tok();
   for (int n = next_[head_]; n != tail_; n = next_[n]) {
     if (ntok_)
@@ -352,8 +352,8 @@ void Decoder::process(const float* frame) {
     if (nthresh_ < LSMALLF / 2) nthresh_ = LSMALLF / 2;
   }
   external_pass();
-  if (paths_.size() + aligns_.size() + alts_.size() > gc_at_) collect_garbage();
-  tact_ += nact_;
+  if (paths_.size() + aligns_.size() + alts_.size() > gc_threshold_) collect_garbage();
+  total_active_ += num_active_;
 }
 
 // ---- record pools ----
@@ -362,7 +362,7 @@ void Decoder::process(const float* frame) {
 // (or the streaming output) still refers to, renumbering them in creation
 // order.
 void Decoder::collect_garbage() {
-  std::vector<int>& pmark = remap_;
+  std::vector<int>& pmark = gc_marks_;
   pmark.assign(paths_.size(), 0);
   std::vector<int> amark(aligns_.size(), 0), xmark(alts_.size(), 0);
   std::vector<int> todo;
@@ -446,7 +446,7 @@ void Decoder::collect_garbage() {
     }
   fix(gen_max_);
   if (emitted_ >= 0) emitted_ = pmark[emitted_] - 1;
-  gc_at_ = std::max<size_t>(opt_.gc_records, 2 * (paths_.size() + aligns_.size() + alts_.size()));
+  gc_threshold_ = std::max<size_t>(opt_.gc_records, 2 * (paths_.size() + aligns_.size() + alts_.size()));
 }
 
 // ---- alignments ----
@@ -500,7 +500,7 @@ void Decoder::align_segments(int end_frame, int prev_path, int align, double lik
 DecodeResult Decoder::finish(bool force) {
   DecodeResult res;
   res.frames = frame_;
-  res.total_active = tact_;
+  res.total_active = total_active_;
   const int fin = net_.final;
   const Tok* end = nullptr;
   int end_n = 1;

@@ -80,7 +80,7 @@ class Decoder {
   DecodeResult finish(bool force = false);
 
   int frame() const { return frame_; }
-  int active() const { return nact_; }
+  int active() const { return num_active_; }
   // Words that every surviving token agrees on and that were not returned
   // before (traceback convergence), oldest first.
   std::vector<FinalWord> take_final_words();
@@ -186,11 +186,16 @@ class Decoder {
   std::vector<Tok> tok_;
   // Instance list: node ids, with head_ and tail_ sentinels after them.
   std::vector<int> next_, prev_;
-  std::vector<char> active_, ooo_;
-  std::vector<float> max_, wdlk_;
-  int head_, tail_, nxt_ = -1;
-  int nact_ = 0;
-  int64_t tact_ = 0;
+  std::vector<char> active_;
+  // Set when a node joins or moves in the list: its successors reached in
+  // no time (tee models, word ends) must be moved after it (HTK's ooo).
+  std::vector<char> out_of_order_;
+  std::vector<float> max_;            // best score within each active instance
+  std::vector<float> word_end_like_;  // a wd0 node's score to its word end (HTK's wdlk)
+  int head_, tail_;
+  int pass_next_ = -1;                // the instance the external pass steps next
+  int num_active_ = 0;
+  int64_t total_active_ = 0;          // summed over frames, for HTK's Act= figure
 
   std::vector<Tok> buf_;
   LikelihoodCache cache_;
@@ -202,15 +207,15 @@ class Decoder {
 
   std::vector<PathRec> paths_;
   std::vector<AlignRec> aligns_;
-  size_t gc_at_ = 0;
-  std::vector<float> qsa_;
-  std::vector<int> remap_;
+  size_t gc_threshold_ = 0;            // records kept before the next collection
+  std::vector<float> active_scores_;  // instance maxima for -u max-active pruning
+  std::vector<int> gc_marks_;         // collect_garbage's mark and remap table
 
   // N-best state: ntok_ relative tokens per slot, nrel_ of them in use;
   // an active node's slots' sets lie side by side at rel_of_[node].
   int ntok_ = 0;  // 0: one token per state
   float nthresh_ = LSMALLF;
-  std::vector<int> nrel_;
+  std::vector<int> nrel_;  // per slot: relative tokens in use
   BlockPool<RelTok> rel_pool_;
   std::vector<RelTok*> rel_of_;
   std::vector<int> buf_n_;

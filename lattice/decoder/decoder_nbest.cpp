@@ -172,7 +172,7 @@ void Decoder::step_hmm1_n(int node) {
   RelTok* xs = ss + X * K;
   gather_n(h, node, X, ex, xn, xs);
   if (ex.like > LSMALLF) {
-    const double to_word = ex.like + wdlk_[node];
+    const double to_word = ex.like + word_end_like_[node];
     if (to_word > word_max_.like) word_max_.like = to_word;
     if (!info_[node].tr0 && opt_.models)
       align_all(node, -1, ex.like - ex.lm * scale_, frame_, ex, xn, xs);
