@@ -22,9 +22,9 @@
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/config.h"
 #include "htkio/base/files.h"
-#include "htkio/labels/label.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
+#include "htkio/labels/label.h"
 #include "tools/herest.h"
 
 using namespace ghtk;

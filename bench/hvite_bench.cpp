@@ -23,13 +23,13 @@
 #include "htkio/base/cmdline.h"
 #include "htkio/base/config.h"
 #include "htkio/base/files.h"
+#include "htkio/base/strings.h"
 #include "htkio/labels/label.h"
 #include "htkio/parm/parm.h"
-#include "htkio/base/strings.h"
-#include "lattice/decoder/decoder.h"
-#include "lattice/decoder/decode_labels.h"
-#include "lattice/network/network.h"
 #include "htkio/slf/slf.h"
+#include "lattice/decoder/decode_labels.h"
+#include "lattice/decoder/decoder.h"
+#include "lattice/network/network.h"
 
 using namespace ghtk;
 

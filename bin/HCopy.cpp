@@ -2,8 +2,8 @@
 // glove captures into USER files.
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
-#include "tools/hcopy.h"
 #include "htkio/base/strings.h"
+#include "tools/hcopy.h"
 
 using namespace ghtk;
 

@@ -3,8 +3,8 @@
 
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
-#include "tools/hlist.h"
 #include "htkio/base/strings.h"
+#include "tools/hlist.h"
 
 using namespace ghtk;
 

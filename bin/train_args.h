@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "tools/segment_trainer.h"
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
 #include "htkio/labels/label.h"
+#include "tools/segment_trainer.h"
 
 namespace ghtk {
 

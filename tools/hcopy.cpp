@@ -1,8 +1,8 @@
 #include "tools/hcopy.h"
 
 #include "htkio/base/error.h"
-#include "htkio/parm/extname.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/extname.h"
 
 namespace ghtk {
 namespace {

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "htkio/base/config.h"
+#include "htkio/base/report.h"
 #include "htkio/labels/label.h"
 #include "htkio/parm/parm.h"
-#include "htkio/base/report.h"
 
 namespace ghtk {
 

@@ -1,14 +1,13 @@
 #include "tools/hvite.h"
 
-
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/error.h"
-#include "htkio/base/ordered_parallel.h"
 #include "htkio/base/files.h"
-#include "htkio/parm/parm.h"
+#include "htkio/base/ordered_parallel.h"
 #include "htkio/base/strings.h"
-#include "lattice/decoder/decode_labels.h"
+#include "htkio/parm/parm.h"
 #include "htkio/slf/slf.h"
+#include "lattice/decoder/decode_labels.h"
 
 namespace ghtk {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "htkio/base/error.h"
-#include "htkio/parm/parmkind.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parmkind.h"
 
 namespace ghtk {
 

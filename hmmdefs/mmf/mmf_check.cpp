@@ -2,8 +2,8 @@
 #include <cmath>
 #include <unordered_set>
 
-#include "hmmdefs/model/likelihood.h"
 #include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/model/likelihood.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 

@@ -3,8 +3,8 @@
 #pragma once
 #include <string>
 
-#include "hmmdefs/model/hmmset.h"
 #include "hmmdefs/mmf/mmf_lexer.h"
+#include "hmmdefs/model/hmmset.h"
 
 namespace ghtk {
 

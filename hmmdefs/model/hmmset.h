@@ -26,9 +26,8 @@
 
 namespace ghtk {
 
-// HTK's log-domain conventions (HMath.h).
+// HTK's 2*pi (HMath.h; the other constants are in htkio/base/log_math.h).
 constexpr double TPI = 6.28318530717959;       // 2*pi as HTK writes it
-
 
 enum class CovKind : uint8_t { Diag, InvDiag, Full, XForm, LLT, Null };  // HTK's order
 enum class DurKind : uint8_t { Null, Poisson, Gamma, Rel, Gen };
@@ -239,6 +238,5 @@ const char* dur_kind_name(DurKind k);
 // HInit/HCompV -o: the model (and its logical name) takes a new name,
 // which also names its output file.
 void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name);
-
 
 }  // namespace ghtk

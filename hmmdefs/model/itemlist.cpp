@@ -6,8 +6,8 @@
 #include <deque>
 
 #include "htkio/base/error.h"
-#include "htkio/labels/label.h"
 #include "htkio/base/strings.h"
+#include "htkio/labels/label.h"
 
 namespace ghtk {
 

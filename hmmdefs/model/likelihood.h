@@ -10,7 +10,6 @@
 
 namespace ghtk {
 
-
 // gConst = n log(2 pi) + log|Sigma|, computed in single precision as HTK
 // (FixDiagGConst and friends). Full covariance: from the inverse matrix.
 void fix_gconst(MixPdf& mp);

@@ -7,10 +7,10 @@
 #include "hmmdefs/model/likelihood.h"
 #include "htkio/base/config.h"
 #include "htkio/base/error.h"
-#include "htkio/labels/label.h"
-#include "htkio/parm/parmkind.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
+#include "htkio/labels/label.h"
+#include "htkio/parm/parmkind.h"
 
 namespace ghtk {
 

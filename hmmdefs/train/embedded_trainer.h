@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/train/accumulators.h"
-#include "hmmdefs/train/htk_acc_file.h"
-#include "hmmdefs/train/forward_backward.h"
-#include "hmmdefs/train/flat_set.h"
 #include "hmmdefs/model/hmmset.h"
+#include "hmmdefs/train/accumulators.h"
+#include "hmmdefs/train/flat_set.h"
+#include "hmmdefs/train/forward_backward.h"
+#include "hmmdefs/train/htk_acc_file.h"
 #include "htkio/labels/label.h"
 #include "htkio/parm/parm.h"
 

@@ -1,7 +1,7 @@
 #include "hmmdefs/train/global_stats.h"
 
-#include "hmmdefs/train/segment_outp.h"
 #include "hmmdefs/model/likelihood.h"
+#include "hmmdefs/train/segment_outp.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 

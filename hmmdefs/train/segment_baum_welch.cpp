@@ -4,8 +4,8 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "hmmdefs/train/segment_outp.h"
 #include "hmmdefs/model/likelihood.h"
+#include "hmmdefs/train/segment_outp.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 
@@ -397,7 +397,6 @@ class SegmentBaumWelch {
   ModelAccs acc_;
   std::unordered_map<const ParamVec*, std::vector<float>> old_means_;
 };
-
 
 }  // namespace
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/train/segment_training.h"
 #include "hmmdefs/model/hmmset.h"
 #include "hmmdefs/train/segment_store.h"
+#include "hmmdefs/train/segment_training.h"
 #include "htkio/base/report.h"
 
 namespace ghtk {

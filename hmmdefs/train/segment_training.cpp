@@ -6,8 +6,8 @@
 
 #include "hmmdefs/train/segment_outp.h"
 #include "htkio/base/error.h"
-#include "htkio/parm/parmkind.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parmkind.h"
 
 namespace ghtk {
 

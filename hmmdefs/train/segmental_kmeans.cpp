@@ -3,8 +3,8 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "hmmdefs/train/segment_outp.h"
 #include "hmmdefs/model/likelihood.h"
+#include "hmmdefs/train/segment_outp.h"
 #include "hmmdefs/train/viterbi_segment.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/train/linear_cluster.h"
-#include "hmmdefs/train/segment_training.h"
 #include "hmmdefs/model/hmmset.h"
+#include "hmmdefs/train/linear_cluster.h"
 #include "hmmdefs/train/segment_store.h"
+#include "hmmdefs/train/segment_training.h"
 #include "htkio/base/report.h"
 
 namespace ghtk {

@@ -8,9 +8,9 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
+#include "htkio/base/log_math.h"
 #include "htkio/base/strings.h"
 #include "htkio/slf/slf.h"
-#include "htkio/base/log_math.h"
 
 namespace ghtk {
 

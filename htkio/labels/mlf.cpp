@@ -7,8 +7,8 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
-#include "htkio/labels/label.h"
 #include "htkio/base/strings.h"
+#include "htkio/labels/label.h"
 
 namespace ghtk {
 

@@ -3,11 +3,11 @@
 
 #include <cstdio>
 
-#include "htkio/parm/csv_import.h"
-#include "htkio/base/error.h"
-#include "htkio/parm/extname.h"
 #include "htkio/base/byte_order.h"
+#include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/csv_import.h"
+#include "htkio/parm/extname.h"
 
 namespace ghtk {
 namespace {

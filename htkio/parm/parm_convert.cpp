@@ -6,10 +6,10 @@
 #include <algorithm>
 
 #include "htkio/base/error.h"
+#include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_layout.h"
 #include "htkio/parm/parm_xform.h"
-#include "htkio/base/strings.h"
 
 namespace ghtk {
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "htkio/base/error.h"
-#include "htkio/parm/parm_layout.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parm_layout.h"
 
 namespace ghtk {
 namespace {

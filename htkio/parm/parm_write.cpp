@@ -2,11 +2,11 @@
 #include <cmath>
 #include <vector>
 
+#include "htkio/base/byte_order.h"
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
-#include "htkio/parm/parm.h"
-#include "htkio/base/byte_order.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parm.h"
 
 namespace ghtk {
 namespace {

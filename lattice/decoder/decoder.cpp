@@ -1,14 +1,12 @@
 #include "lattice/decoder/decoder.h"
-#include "htkio/base/log_math.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 
-namespace ghtk {
+#include "htkio/base/log_math.h"
 
-namespace {
-}  // namespace
+namespace ghtk {
 
 Decoder::Decoder(const Network& net, const DecoderModels& models, const DecoderOptions& opt)
     : net_(net), models_(models), opt_(opt) {

@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
+#include "htkio/base/log_math.h"
 #include "lattice/decoder/block_pool.h"
 #include "lattice/decoder/decoder_models.h"
-#include "lattice/network/network.h"
 #include "lattice/decoder/word_lattice.h"
-#include "htkio/base/log_math.h"
+#include "lattice/network/network.h"
 
 namespace ghtk {
 

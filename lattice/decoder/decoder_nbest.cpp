@@ -7,13 +7,10 @@
 // become the arcs of the word lattice at the end of the utterance.
 #include <algorithm>
 
-#include "lattice/decoder/decoder.h"
 #include "htkio/base/log_math.h"
+#include "lattice/decoder/decoder.h"
 
 namespace ghtk {
-
-namespace {
-}  // namespace
 
 void Decoder::init_sets(int node) {
   rel_of_[node] = rel_pool_.take(static_cast<size_t>(nslots_[node]) * ntok_);

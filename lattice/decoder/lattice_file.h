@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "lattice/decoder/decoder.h"
 #include "htkio/slf/slf.h"
+#include "lattice/decoder/decoder.h"
 
 namespace ghtk {
 

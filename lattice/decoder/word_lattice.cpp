@@ -3,16 +3,14 @@
 // backward pass in topological order, then an A* search from the start
 // whose queue keeps equal scores newest first, and a sequence is kept only
 // if its words differ from every sequence kept before.
+#include "lattice/decoder/word_lattice.h"
+
 #include <queue>
 
 #include "htkio/base/error.h"
-#include "lattice/decoder/word_lattice.h"
 #include "htkio/base/log_math.h"
 
 namespace ghtk {
-
-namespace {
-}  // namespace
 
 double WordLattice::total_like(const LatticeArc& a) const {
   const float f = a.aclike * ac_scale + a.lmlike * lm_scale + a.prlike * pr_scale;

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "htkio/base/error.h"
-#include "htkio/base/strings.h"
 #include "htkio/base/log_math.h"
+#include "htkio/base/strings.h"
 
 namespace ghtk {
 

@@ -10,7 +10,6 @@
 
 namespace ghtk {
 
-
 struct NetCheck {
   std::vector<std::string> words_missing;  // network words not in the dictionary
   std::vector<std::string> units_missing;  // units of used words not in the HMM list

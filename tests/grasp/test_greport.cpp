@@ -4,9 +4,9 @@
 #include <regex>
 
 #include "grasp/figures.h"
-#include "grasp/results_text.h"
 #include "grasp/mlf_scoring.h"
 #include "grasp/report.h"
+#include "grasp/results_text.h"
 #include "grasp/segmentation.h"
 #include "htkio/base/error.h"
 #include "tests/support/testing.h"

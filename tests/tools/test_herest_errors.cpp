@@ -4,9 +4,9 @@
 // with a clear error and no output.
 #include <gtest/gtest.h>
 
-#include "tests/support/testing.h"
-#include "tests/support/hmm_compare.h"
 #include "htkio/base/files.h"
+#include "tests/support/hmm_compare.h"
+#include "tests/support/testing.h"
 
 using namespace ghtk::test;
 

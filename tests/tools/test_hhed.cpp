@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "htkio/base/files.h"
-#include "tests/support/testing.h"
 #include "tests/support/hmm_compare.h"
+#include "tests/support/testing.h"
 
 using namespace ghtk;
 using namespace ghtk::test;

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "htkio/base/config.h"
-#include "htkio/parm/parm.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parm.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk::test;

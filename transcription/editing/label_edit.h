@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "htkio/labels/label.h"
 #include "htkio/base/report.h"
 #include "htkio/dict/dict.h"
+#include "htkio/labels/label.h"
 #include "transcription/editing/edit_script.h"
 
 namespace ghtk {

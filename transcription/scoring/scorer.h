@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "htkio/labels/label.h"
 #include "htkio/base/report.h"
+#include "htkio/labels/label.h"
 #include "transcription/scoring/string_align.h"
 
 namespace ghtk {

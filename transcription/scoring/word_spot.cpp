@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include "htkio/base/error.h"
+#include "htkio/base/log_math.h"
 #include "htkio/base/strings.h"
 #include "transcription/scoring/scorer.h"
-#include "htkio/base/log_math.h"
 
 namespace ghtk {
 

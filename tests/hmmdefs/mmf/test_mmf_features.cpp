@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "hmmdefs/mmf/hmmlist.h"
-#include "hmmdefs/model/likelihood.h"
 #include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/model/likelihood.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;

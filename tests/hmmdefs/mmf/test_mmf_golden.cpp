@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "hmmdefs/mmf/hmmlist.h"
-#include "hmmdefs/model/likelihood.h"
 #include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/model/likelihood.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "hmmdefs/model/likelihood.h"
 #include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/model/likelihood.h"
 #include "htkio/base/error.h"
 #include "htkio/base/report.h"
 #include "tests/support/testing.h"

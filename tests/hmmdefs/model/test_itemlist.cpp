@@ -4,8 +4,8 @@
 
 #include "hmmdefs/model/itemlist.h"
 #include "htkio/base/error.h"
-#include "tests/support/testing.h"
 #include "tests/support/hmm_compare.h"
+#include "tests/support/testing.h"
 
 using namespace ghtk;
 using namespace ghtk::test;

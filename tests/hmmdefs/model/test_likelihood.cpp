@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "hmmdefs/model/likelihood.h"
 #include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/model/likelihood.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 #include "tests/support/testing.h"

@@ -12,7 +12,6 @@ using ghtk::test::expect_htk_error;
 
 namespace {
 
-
 void expect_error(const std::string& text, const std::string& origin, LabelFormat fmt, int code,
                   const std::string& part) {
   HtkError e = expect_htk_error([&] { parse_label_text(text, origin, fmt); });

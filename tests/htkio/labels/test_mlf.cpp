@@ -18,7 +18,6 @@ using ghtk::test::TempDir;
 
 namespace {
 
-
 std::string first_name(const Transcription& t) { return t.first().labels.at(0).name; }
 
 // Rewrites every entry of an MLF through LabelStore and MlfWriter.

@@ -1,8 +1,8 @@
 // CSV/text glove captures imported as USER frames (SOURCEFORMAT = CSV).
 #include <gtest/gtest.h>
 
-#include "htkio/parm/csv_import.h"
 #include "htkio/base/error.h"
+#include "htkio/parm/csv_import.h"
 #include "htkio/parm/parm.h"
 #include "tests/support/testing.h"
 

@@ -4,10 +4,10 @@
 
 #include <fstream>
 
+#include "htkio/base/byte_order.h"
 #include "htkio/base/error.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/parm.h"
-#include "htkio/base/byte_order.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;

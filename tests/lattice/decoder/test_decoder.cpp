@@ -12,11 +12,11 @@
 #include "htkio/base/config.h"
 #include "htkio/labels/label.h"
 #include "htkio/parm/parm.h"
-#include "lattice/decoder/decoder.h"
+#include "htkio/slf/slf.h"
 #include "lattice/decoder/decode_labels.h"
+#include "lattice/decoder/decoder.h"
 #include "lattice/decoder/lattice_file.h"
 #include "lattice/network/network.h"
-#include "htkio/slf/slf.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;

@@ -6,8 +6,8 @@
 #include <ostream>
 
 #include "htkio/base/files.h"
-#include "lattice/wordnet/grammar.h"
 #include "htkio/slf/slf.h"
+#include "lattice/wordnet/grammar.h"
 #include "lattice/wordnet/net_queries.h"
 #include "tests/support/testing.h"
 

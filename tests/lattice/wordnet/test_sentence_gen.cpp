@@ -7,8 +7,8 @@
 
 #include "htkio/base/files.h"
 #include "lattice/wordnet/grammar.h"
-#include "lattice/wordnet/sentence_gen.h"
 #include "lattice/wordnet/net_queries.h"
+#include "lattice/wordnet/sentence_gen.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "htkio/base/files.h"
-#include "lattice/wordnet/word_loop.h"
 #include "lattice/wordnet/net_queries.h"
+#include "lattice/wordnet/word_loop.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;

@@ -7,9 +7,9 @@
 #include <map>
 
 #include "htkio/base/strings.h"
-#include "transcription/editing/label_edit.h"
-#include "transcription/editing/edit_script.h"
 #include "tests/support/testing.h"
+#include "transcription/editing/edit_script.h"
+#include "transcription/editing/label_edit.h"
 
 using namespace ghtk;
 using ghtk::test::expect_htk_error;

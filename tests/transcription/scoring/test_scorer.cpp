@@ -8,8 +8,8 @@
 #include <regex>
 
 #include "htkio/base/strings.h"
-#include "transcription/scoring/string_align.h"
 #include "tests/support/testing.h"
+#include "transcription/scoring/string_align.h"
 
 using namespace ghtk;
 using ghtk::test::golden;
