@@ -400,8 +400,8 @@ class SegmentBaumWelch {
 
 }  // namespace
 
-void segment_baum_welch(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentBaumWelchOptions& o,
-                    Reporter& rep) {
+void segment_baum_welch(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs,
+                        const SegmentBaumWelchOptions& o, Reporter& rep) {
   SegmentBaumWelch(hs, hmm, segs, o, rep).run();
 }
 

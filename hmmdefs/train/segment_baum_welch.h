@@ -32,7 +32,7 @@ struct SegmentBaumWelchOptions {
 // Re-estimates `hmm` in place. -T 1 prints HTK's per-iteration line.
 // HtkError with HRest's codes: 2222 zero occupation or covariance, 2223
 // weight floor too large, 2226 no usable example, 2290 weight above 1.
-void segment_baum_welch(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentBaumWelchOptions& o,
-                    Reporter& rep);
+void segment_baum_welch(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs,
+                        const SegmentBaumWelchOptions& o, Reporter& rep);
 
 }  // namespace ghtk

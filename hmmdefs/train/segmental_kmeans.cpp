@@ -245,8 +245,8 @@ class SegmentalKMeans {
 
 }  // namespace
 
-void segmental_kmeans(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentalKMeansOptions& o,
-                    Reporter& rep) {
+void segmental_kmeans(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs,
+                      const SegmentalKMeansOptions& o, Reporter& rep) {
   SegmentalKMeans(hs, hmm, segs, o, rep).run();
 }
 

@@ -32,7 +32,7 @@ struct SegmentalKMeansOptions {
 // HInit's codes: 2122 segment shorter than the states, 2126 no Viterbi
 // path, 2127 a parameter with no frames, 2190 bad transition counts,
 // 7120 clustering failure.
-void segmental_kmeans(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs, const SegmentalKMeansOptions& o,
-                    Reporter& rep);
+void segmental_kmeans(HmmSet& hs, HmmDef& hmm, const SegmentStore& segs,
+                      const SegmentalKMeansOptions& o, Reporter& rep);
 
 }  // namespace ghtk

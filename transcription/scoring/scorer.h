@@ -89,7 +89,7 @@ class ResultsScorer {
   bool record(const AlignCounts& c, const std::string& rec_name);
   void collect(const Alignment& a, const std::vector<int>& ref, const std::vector<int>& test);
 
-  // Printing (hresults_print.cpp).
+  // Printing (scorer_print.cpp).
   void print_bar(int width, char c, const std::string& title);
   void print_header();
   void print_file(const std::string& name, const AlignCounts& c);
@@ -98,7 +98,7 @@ class ResultsScorer {
   void print_speakers();
   void print_global();
   void print_confusion();
-  // Word spotting figures (hresults_spot.cpp).
+  // Word spotting figures (word_spot.cpp).
   void print_spot_stats();
   float hit_rate(int idx, int fa_per_hour) const;
   float fom(int idx) const;
