@@ -5,6 +5,7 @@
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
 #include "lattice/wordnet/word_pair_grammar.h"
+#include "tests/lattice/wordnet/word_pair_fixture.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;
@@ -12,50 +13,14 @@ namespace t = ghtk::test;
 
 namespace {
 
-const char* kGrammar = R"TXT(/* RM style
-  word pairs */
->SENTENCE-END
- PoS
- PoH
->PoS
- PoH
- SENTENCE-END
->PoH
- PoS
- REL
- SENTENCE-END
->REL
- SENTENCE-END
-)TXT";
-
-// HTK 3.4.1: HBuild -w wp wl out (wl: PoS PoH REL).
-const char* kHtkNet = R"TXT(VERSION=1.0
-N=5    L=8    
-I=0    W=!NULL               
-I=1    W=REL                 
-I=2    W=PoH                 
-I=3    W=PoS                 
-I=4    W=!NULL               
-J=0     S=2    E=1    l=-1.10    
-J=1     S=0    E=2    l=-0.69    
-J=2     S=3    E=2    l=-0.69    
-J=3     S=0    E=3    l=-0.69    
-J=4     S=2    E=3    l=-1.10    
-J=5     S=1    E=4    l=0.00     
-J=6     S=2    E=4    l=-1.10    
-J=7     S=3    E=4    l=-0.69    
-)TXT";
-
-const char* kWords = "PoS\nPoH\nREL\n";
-
 TEST(HBuildWordPairTool, BracketedAsHTK) {
   t::TempDir tmp;
-  t::spit(tmp / "wp", kGrammar);
-  t::spit(tmp / "wl", kWords);
+  t::spit(tmp / "wp", t::kWpGrammar);
+  t::spit(tmp / "wl", t::kWpWords);
   auto r = t::run(t::tool("HBuild") + " -T 1 -t SIL SIL -w " + tmp / "wp " + tmp / "wl " + tmp / "o.slf");
   ASSERT_EQ(r.status, 0) << r.err;
   // HTK 3.4.1 with -t SIL SIL: the start and end nodes become SIL.
-  std::string expected = kHtkNet;
+  std::string expected = t::kWpHtkNet;
   expected.replace(expected.find("I=0    W=!NULL "), 15, "I=0    W=SIL   ");
   expected.replace(expected.find("I=4    W=!NULL "), 15, "I=4    W=SIL   ");
   EXPECT_EQ(t::slurp(tmp / "o.slf"), expected);
@@ -79,9 +44,9 @@ TEST(HBuildWordPairTool, MalformedErrors) {
       {"word pairs */", "word pairs", "unterminated /* comment at line 1 of "},
   };
   t::TempDir tmp;
-  t::spit(tmp / "wl", kWords);
+  t::spit(tmp / "wl", t::kWpWords);
   for (const auto& c : cases) {
-    std::string text = kGrammar;
+    std::string text = t::kWpGrammar;
     size_t at = text.find(c.from);
     ASSERT_NE(at, std::string::npos) << c.from;
     text.replace(at, c.from.size(), c.to);

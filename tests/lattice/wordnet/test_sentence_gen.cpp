@@ -9,6 +9,7 @@
 #include "lattice/wordnet/grammar.h"
 #include "lattice/wordnet/net_queries.h"
 #include "lattice/wordnet/sentence_gen.h"
+#include "tests/lattice/wordnet/sentence_gen_fixture.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk;
@@ -29,14 +30,7 @@ TEST(HSGen, UniformChoicesAsHTK) {
   o.line_numbers = true;
   o.seed = 83;
   auto res = generate_sentences(read_slf(golden("htk/grasp.slf")), Dictionary::load(golden("htk/dict")), o);
-  EXPECT_EQ(res.output, R"TXT(1. SIL TVI REL SIL Lat GARB REL GARB SIL PoH GARB REL GARB SIL PMF GARB REL GARB SIL GARB PoS GARB REL SIL CMF GARB REL SIL PoS REL SIL PoS GARB REL GARB SIL PoD GARB REL GARB SIL Add REL GARB SIL CMF REL GARB SIL Tpd REL GARB SIL PoE REL GARB SIL Add GARB REL GARB SIL PoD REL SIL Lat REL GARB SIL PoD GARB REL GARB SIL Lat GARB REL SIL Lat GARB REL GARB SIL PoE GARB REL GARB SIL GARB PoS GARB REL SIL PoI GARB REL SIL PoI REL SIL PoS GARB REL GARB SIL PoE GARB REL GARB SIL PoS GARB REL GARB SIL 
-2. SIL PoE REL GARB SIL GARB Lat GARB REL GARB SIL Tip GARB REL GARB SIL PoD GARB REL GARB SIL PoI REL SIL PoD GARB REL GARB SIL PoD REL GARB SIL PoS GARB REL SIL TVII GARB REL SIL TVI REL SIL Add REL GARB SIL TVI GARB REL SIL TVII REL GARB SIL Add GARB REL GARB SIL PoH GARB REL SIL 
-3. SIL PMF REL GARB SIL TVII REL SIL GARB Tip GARB REL SIL PoD REL GARB SIL 
-4. SIL PMF GARB REL SIL PoI REL GARB SIL TVII GARB REL GARB SIL Add GARB REL GARB SIL PoS REL SIL Tip REL GARB SIL Lat REL GARB SIL PE GARB REL GARB SIL CMF GARB REL GARB SIL Add GARB REL GARB SIL Tip REL SIL PoS GARB REL SIL PoD REL SIL PoS REL GARB SIL 
-Number of Nodes = 23 [3 null], Vocab Size = 17
-Entropy = 1.503348,  Perplexity = 2.834998
-4 Sentences: average len = 64.0, min=17, max=115
-)TXT");
+  EXPECT_EQ(res.output, ghtk::test::kHtkSentencesSeed83);
 }
 
 TEST(HSGen, LmWeightedChoicesAndOutSymsAsHTK) {
