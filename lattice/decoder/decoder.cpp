@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "htkio/base/error.h"
 #include "htkio/base/log_math.h"
 
 namespace ghtk {
@@ -89,7 +90,10 @@ void Decoder::detach(int node) {
   --num_active_;
 }
 
-void Decoder::move_to_recent(int node) {
+void Decoder::move_to_recent(int node, int started_by) {
+  // A loop of nodes crossed in no time (!NULL words, tee models) would move
+  // the node that started the moves: HTK's SANITY check.
+  if (node == started_by) raise(8521, "MoveToRecent: Loop resulted in circular move");
   // The instance that picks the next one to step may move: step from its
   // predecessor instead.
   if (node == pass_next_) pass_next_ = prev_[node];
@@ -103,19 +107,24 @@ void Decoder::move_to_recent(int node) {
 }
 
 // Nodes reached within the frame (word ends, tee models) must come after
-// the node that feeds them.
-void Decoder::reorder(int node) {
-  if (!active_[node] || !out_of_order_[node]) return;
-  out_of_order_[node] = 0;
-  const NetNode& nd = net_.nodes[node];
-  const NetLink* l = net_.links_of(nd);
-  for (int i = 0; i < nd.num_links; ++i) {
-    if (!net_.nodes[l[i].node].tr0) break;
-    if (active_[l[i].node]) move_to_recent(l[i].node);
-  }
-  for (int i = 0; i < nd.num_links; ++i) {
-    if (!net_.nodes[l[i].node].tr0) break;
-    if (active_[l[i].node]) reorder(l[i].node);
+// the node that feeds them: HTK's ReOrderList, depth first, with a stack
+// in place of its recursion so that long chains cannot overflow the
+// native stack (the visiting order is the recursion's).
+void Decoder::reorder(int start) {
+  std::vector<int>& stack = reorder_stack_;
+  stack.assign(1, start);
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    if (!active_[node] || !out_of_order_[node]) continue;
+    out_of_order_[node] = 0;
+    const NetNode& nd = net_.nodes[node];
+    const NetLink* l = net_.links_of(nd);
+    int n = 0;
+    while (n < nd.num_links && net_.nodes[l[n].node].tr0) ++n;
+    for (int i = 0; i < n; ++i)
+      if (active_[l[i].node]) move_to_recent(l[i].node, start);
+    for (int i = n - 1; i >= 0; --i) stack.push_back(l[i].node);
   }
 }
 

@@ -135,8 +135,8 @@ class Decoder {
 
   void attach(int node);
   void detach(int node);
-  void move_to_recent(int node);
-  void reorder(int node);
+  void move_to_recent(int node, int started_by);
+  void reorder(int start);
   float like_to_word(int node) const;
   void step_hmm1(int node);
   void step_hmm2(int node);
@@ -225,6 +225,7 @@ class Decoder {
 
   int emitted_ = -1;        // last path record returned by take_final_words
   std::vector<int> scratch_;
+  std::vector<int> reorder_stack_;
 };
 
 }  // namespace ghtk

@@ -246,3 +246,19 @@ TEST(HViteErrors, UnwritableOutputWithThreadsIsACleanError) {
     EXPECT_FALSE(d.has_output());
   }
 }
+
+// !NULL nodes in a loop: HTK's SANITY check in MoveToRecent (HTK 3.4.1
+// stops the same way); the decoder used to recurse until the stack
+// overflowed.
+TEST(HViteErrors, NullNodeLoopIsHtkError8521) {
+  ErrDir d;
+  spit(d.tmp / "cyc.slf",
+       "VERSION=1.0\nN=5 L=6\nI=0 W=!NULL\nI=1 W=!NULL\nI=2 W=!NULL\nI=3 W=SIL\nI=4 W=!NULL\n"
+       "J=0 S=0 E=1\nJ=1 S=1 E=2\nJ=2 S=2 E=1\nJ=3 S=2 E=3\nJ=4 S=3 E=4\nJ=5 S=1 E=3\n");
+  RunResult r = d.hvite("-i out.mlf -S " + d.tmp / "one.scp" + " -w " + d.tmp / "cyc.slf");
+  EXPECT_EQ(r.status, 8521 % 256) << r.err;
+  EXPECT_NE(r.err.find("ERROR [+8521]  MoveToRecent: Loop resulted in circular move"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(d.has_output());
+}
