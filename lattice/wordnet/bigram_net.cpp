@@ -48,11 +48,15 @@ class ArpaReader {
       if (sep != '=') fail(8113, "ReadBoNGram: only text n-grams (ngram N=count) are supported", next_);
       counts.push_back(k);
     }
+    // "\data\" as the last line: no count line at all.
+    if (counts.empty()) fail(8150, "ReadBoNGram: 1Gram count missing (" + lines_.back() + ")", next_);
     if (counts.size() > 2)
       raise(3030, strf("ProcessBoBiGram: Not BiGram LM: Order = %d in %s",
                        static_cast<int>(counts.size()), origin_.c_str()));
-    lm_.successors.resize(counts[0]);
+    // The counts are the file's word: nothing is allocated by them before
+    // the n-grams they announce have been read.
     read_unigrams(counts[0]);
+    lm_.successors.resize(lm_.words.size());
     if (counts.size() == 2) read_bigrams(counts[1]);
     seek("\\end\\", true);
     return std::move(lm_);

@@ -104,3 +104,25 @@ TEST(HBuildBigramTool, MalformedLmErrors) {
 }
 
 }  // namespace
+
+// A file that ends at "\data\", and counts far beyond what the file holds:
+// HTK's 8150 errors, found without allocating by the counts (the run has a
+// 300 MB address-space limit; "ngram 1=100000000" once took 2.3 GB).
+TEST(HBuildBigramTool, TruncatedAndOversizedCountsAreFormatErrors) {
+  t::TempDir tmp;
+  t::spit(tmp / "wl", "a\nb\n<s>\n</s>\n");
+  const std::pair<const char*, const char*> cases[] = {
+      {"\\data\\\n", "ReadBoNGram: 1Gram count missing (\\data\\) at line 1 of "},
+      {"\\data\\\nngram 1=100000000\n\n\\1-grams:\n-1 a\n\\end\\\n",
+       "ReadNGrams: Float expected for 1-gram (\\end\\) at line 6 of "},
+  };
+  for (const auto& [lm, message] : cases) {
+    t::spit(tmp / "lm", lm);
+    auto r = t::run("ulimit -v 300000; " + t::tool("HBuild") + " -n " + tmp / "lm" +
+                    " -s '<s>' '</s>' " + tmp / "wl " + tmp / "o.slf");
+    EXPECT_EQ(r.status, 8150 % 256) << r.err;
+    EXPECT_NE(r.err.find(std::string("ERROR [+8150]  ") + message + tmp / "lm"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(file_exists(tmp / "o.slf"));
+  }
+}
