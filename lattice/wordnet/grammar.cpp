@@ -187,6 +187,14 @@ class Parser {
   }
 
   void expr(Node*& hd, Node*& tl) {
+    // Each bracket is a level of recursion here and in the network
+    // passes; HTK overflows its stack from about 50,000 levels.
+    struct Level {
+      int& depth;
+      explicit Level(int& d) : depth(++d) {}
+      ~Level() { --depth; }
+    } level(depth_);
+    if (depth_ > kMaxNesting) s_.error(strf("Grammar nested more than %d deep", kMaxNesting));
     Node *hd2, *tl2;
     sequence(hd2, tl2);
     hd = b_.glue();
@@ -307,8 +315,10 @@ class Parser {
     s_.next();
   }
 
+  static constexpr int kMaxNesting = 10000;
   Builder& b_;
   Scanner& s_;
+  int depth_ = 0;
 };
 
 }  // namespace

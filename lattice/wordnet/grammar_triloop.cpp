@@ -61,6 +61,10 @@ void Builder::make_triloop(Node*& hd, Node*& tl) {
 Node* Builder::skip_loop_glue(Node* p, bool begin) {
   for (;;) {
     LinkSet*& inner = begin ? p->succ : p->pred;
+    // Glue that ends before any element (an optional or empty body, which
+    // HTK follows into a null pointer): not a list of alternatives.
+    if (!inner || inner->links.empty())
+      raise(3131, "MakeTriLoop: Incorrectly formed tri-loop detected");
     if (inner->links[0]->name != kNoName) return p;
     LinkSet*& outer = begin ? p->pred : p->succ;
     free_set(outer);

@@ -12,6 +12,7 @@
 #include "tests/support/testing.h"
 
 using namespace ghtk;
+using ghtk::test::expect_htk_error;
 using ghtk::test::golden;
 
 namespace {
@@ -273,3 +274,22 @@ TEST(HParse, LastDefinitionOfAVariableWins) {
 }
 
 }  // namespace
+
+// Grammars HTK 3.4.1 crashes on: an optional or looped body in a tri-loop
+// (HTK follows a null pointer), and nesting deeper than its stack allows.
+TEST(HParse, MalformedTriLoopsAndDeepNestingAreErrors) {
+  for (const char* g : {"( << [a] >> )", "( << {a} >> )", "( << [a|b] >> )"}) {
+    HtkError e = expect_htk_error([&] { compile_grammar(g, "t.gram"); });
+    EXPECT_EQ(e.code(), 3131) << g;
+    EXPECT_NE(std::string(e.what()).find("MakeTriLoop: Incorrectly formed tri-loop detected"),
+              std::string::npos)
+        << g;
+  }
+  const int n = 10001;
+  std::string deep = "(" + std::string(n, '[') + "a" + std::string(n, ']') + ")";
+  HtkError e = expect_htk_error([&] { compile_grammar(deep, "d.gram"); });
+  EXPECT_EQ(e.code(), 3150);
+  EXPECT_NE(std::string(e.what()).find("Grammar nested more than 10000 deep"), std::string::npos);
+  const int ok = 9999;
+  EXPECT_NO_THROW(compile_grammar("(" + std::string(ok, '(') + "a" + std::string(ok, ')') + ")", "ok.gram"));
+}
