@@ -14,6 +14,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
+find_path(SNDFILE_INCLUDE_DIR sndfile.h REQUIRED)
+find_library(SNDFILE_LIBRARY sndfile REQUIRED)
 
 # One static library per room (a folder of one concern), named ghtk_ROOM,
 # made of every .cpp of the folder, so adding a module needs no edit here.
@@ -28,7 +30,12 @@ endfunction()
 
 # htkio: the base, then HTK's file formats.
 ghtk_room(base htkio/base Boost::program_options Threads::Threads)
-ghtk_room(parm htkio/parm ghtk_base Eigen3::Eigen)
+ghtk_room(wave htkio/wave ghtk_base ${SNDFILE_LIBRARY})
+target_include_directories(ghtk_wave PRIVATE ${SNDFILE_INCLUDE_DIR})
+ghtk_room(coding htkio/coding ghtk_base)
+# HTK's float/double rounding is reproduced step by step: no fused multiply-adds.
+target_compile_options(ghtk_coding PRIVATE -ffp-contract=off)
+ghtk_room(parm htkio/parm ghtk_wave ghtk_coding ghtk_base Eigen3::Eigen)
 ghtk_room(labels htkio/labels ghtk_base)
 ghtk_room(slf htkio/slf ghtk_base)
 ghtk_room(dict htkio/dict ghtk_slf ghtk_base)
@@ -46,7 +53,8 @@ ghtk_room(scoring transcription/scoring ghtk_labels ghtk_base)
 ghtk_room(editing transcription/editing ghtk_labels ghtk_dict ghtk_base)
 # tools: each tool's driver (the loop over files, outputs, threads).
 ghtk_room(tools tools ghtk_decoder ghtk_network ghtk_wordnet ghtk_train ghtk_edit ghtk_mmf
-          ghtk_scoring ghtk_editing ghtk_parm ghtk_labels ghtk_dict ghtk_slf ghtk_base)
+          ghtk_scoring ghtk_editing ghtk_parm ghtk_wave ghtk_coding ghtk_labels ghtk_dict
+          ghtk_slf ghtk_base)
 # The paper's own pieces: glove simulator, segmentation metrics, report.
 ghtk_room(grasp grasp ghtk_labels ghtk_base)
 

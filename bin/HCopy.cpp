@@ -2,6 +2,7 @@
 // glove captures into USER files.
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
+#include "htkio/wave/waveform.h"
 #include "tools/hcopy.h"
 #include "htkio/base/strings.h"
 
@@ -93,8 +94,9 @@ int main(int argc, char** argv) {
       }
     }
     if (opt.source_format == "HTK") opt.source_format.clear();
-    if (!opt.source_format.empty() && opt.source_format != "CSV")
-      raise(6270, "HCopy: cannot read " + opt.source_format + " data (HTK or CSV only)");
+    if (!opt.source_format.empty() && opt.source_format != "CSV" &&
+        !is_waveform_format(opt.source_format))
+      raise(6270, "HCopy: cannot read " + opt.source_format + " data");
     if (target_format != "HTK")
       raise(6270, "SaveBuffer: Cannot save data as " + target_format + " (HTK only)");
     const auto& words = a.positional();

@@ -3,6 +3,7 @@
 
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
+#include "htkio/wave/waveform.h"
 #include "tools/hlist.h"
 #include "htkio/base/strings.h"
 
@@ -64,8 +65,8 @@ int main(int argc, char** argv) {
       }
     }
     if (opt.format == "HTK") opt.format.clear();
-    if (!opt.format.empty() && opt.format != "CSV")
-      raise(6270, "HList: cannot read parameterised " + opt.format + " data");
+    if (!opt.format.empty() && opt.format != "CSV" && !is_waveform_format(opt.format))
+      raise(6270, "HList: cannot read " + opt.format + " data");
     if (a.positional().empty()) raise(1119, "HList: List file name expected");
     for (const auto& f : a.positional()) list_file(f, opt, a.config(), rep);
     return 0;

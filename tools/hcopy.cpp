@@ -2,6 +2,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/parm/extname.h"
+#include "htkio/parm/waveform_source.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
@@ -164,12 +165,26 @@ void Copier::load_labels(const std::string& src) {
   opt_.end = double(level_end(ls, nth(en), aux));
 }
 
+ParmSource Copier::read_source(const std::string& src, bool first) {
+  try {
+    return read_parm_source(src, cfg_);
+  } catch (HtkError& e) {
+    if (!is_wave_open_failure(e)) throw;
+    // HTK's frames: HCopy's waveform copy (IsWave) or its coding buffer.
+    if (tgt_kind_ == WAVEFORM || tgt_kind_ == ANON)
+      throw e.wrap(1013, first ? "OpenWaveFile: OpenWaveInput failed"
+                               : "AppendWave: OpenWaveInput failed");
+    throw add_buffer_frames(e).wrap(1050, first ? "OpenParmFile: Config parameters invalid"
+                                                : "AppendParm: Config parameters invalid");
+  }
+}
+
 void Copier::open_source(const std::string& src, bool first) {
   // Labels and traces use the logical part of an extended name, as HTK.
   if (opt_.labels) load_labels(parse_extname(src).logical);
   if (first && tgt_kind_ == ANON && opt_.source_format.empty())
     check_parm_header(src, cfg_, 1011, 1013);  // HCopy's IsWave
-  ParmSource in = read_parm_source(src, cfg_);
+  ParmSource in = read_source(src, first);
   const bool file_wave = base_kind(in.file_kind) == WAVEFORM;
   const bool wave = first ? (tgt_kind_ == WAVEFORM || (tgt_kind_ == ANON && file_wave))
                           : tgt_kind_ == WAVEFORM;
@@ -177,9 +192,11 @@ void Copier::open_source(const std::string& src, bool first) {
   if (wave) {
     if (!file_wave)
       raise(6251, "OpenWaveInput: sample kind of " + in.name + " is not WAVEFORM");
+    // Samples beyond 16 bits (libsndfile's formats) are rounded into range.
     obs = std::move(in.obs);
+    obs.data = obs.data.array().round().max(-32768.0f).min(32767.0f);
   } else {
-    obs = convert_observations(in.obs, target_kind(in.file_kind, cfg_), cfg_, in.name);
+    obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_);
   }
   if (!first) {
     if (obs.sample_period != out_.sample_period)

@@ -49,6 +49,7 @@ class Copier {
   void finish();
 
  private:
+  ParmSource read_source(const std::string& src, bool first);
   void open_source(const std::string& src, bool first);
   void load_labels(const std::string& src);
 

@@ -6,6 +6,7 @@
 #include "htkio/parm/extname.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
+#include "htkio/parm/waveform_source.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
@@ -15,7 +16,7 @@ struct Heading {
   std::string title;  // "Source: name" or "Target"
   std::string format = "HTK";
   ParmKind kind = 0;
-  int64_t period = 0;
+  double period = 0;  // 100 ns
   int samp_size = 0;
   int comps = 0;
   long samples = 0;
@@ -43,7 +44,7 @@ class Lister {
     out_.print(strf("  Sample Bytes:  %-7d%s", h.samp_size, nl));
     out_.print("  Sample Kind:   " + kind_to_string(h.kind) + "\n");
     out_.print(strf("  Num Comps:     %-7d%s", h.comps, nl));
-    out_.print(strf("  Sample Period: %.1f us\n", double(h.period) / 10.0));
+    out_.print(strf("  Sample Period: %.1f us\n", h.period / 10.0));
     out_.print(strf("  Num Samples:   %-7ld%s", h.samples, nl));
     out_.print("  File Format:   " + h.format + "\n");
   }
@@ -52,19 +53,26 @@ class Lister {
 
   void set_width(int item_width) { width_ = item_width * (opt_.items + 1); }
 
+  // The source as stored: a waveform's samples, or a parameter file's frames.
+  void source_heading(const ParmSource& src) {
+    Heading h;
+    h.title = "Source: " + src.name;
+    h.format = src.format;
+    h.kind = src.file_kind;
+    h.comps = src.dim;
+    const ParmKind b = base_kind(src.file_kind);
+    h.samp_size = src.dim * 4;
+    if (has(src.file_kind, HASCOMPX) || b == IREFC || b == DISCRETE) h.samp_size /= 2;
+    if (b == WAVEFORM) h.samp_size = 2;
+    h.samples = src.obs.frames();
+    h.period = b == WAVEFORM ? src.wave_period : double(src.header.sample_period);
+    heading(h);
+  }
+
   void wave(const ParmSource& src) {
     set_width(7);
     const long n_samples = src.obs.frames();
-    if (opt_.source_header) {
-      Heading h;
-      h.title = "Source: " + src.name;
-      h.kind = WAVEFORM;
-      h.period = src.obs.sample_period;
-      h.samp_size = 2;
-      h.comps = 1;
-      h.samples = n_samples;
-      heading(h);
-    }
+    if (opt_.source_header) source_heading(src);
     if (!(opt_.print_data || opt_.start > -1 || opt_.end > -1)) return;
     // HTK's arithmetic, including its count when only -e is given.
     long ns = n_samples, idx = 0;
@@ -88,23 +96,11 @@ class Lister {
 
   void parms(const ParmSource& src, const Config& cfg) {
     const ParmKind tgt = target_kind(src.file_kind, cfg);
-    const Observations table = convert_table(src.obs, tgt, cfg, src.name);
+    const Observations table = source_table(src, tgt, cfg);
     set_width(8);
     const long n = table.frames();
     const int vec_size = table.dim() - (null_energy_column(tgt, table.dim()) >= 0 ? 1 : 0);
-    if (opt_.source_header) {
-      Heading h;
-      h.title = "Source: " + src.name;
-      h.format = opt_.format.empty() ? "HTK" : opt_.format;
-      h.kind = src.file_kind;
-      h.comps = src.dim;
-      h.samp_size = src.dim * 4;
-      const ParmKind b = base_kind(src.file_kind);
-      if (has(src.file_kind, HASCOMPX) || b == IREFC || b == DISCRETE) h.samp_size /= 2;
-      h.samples = n;
-      h.period = src.header.sample_period;
-      heading(h);
-    }
+    if (opt_.source_header) source_heading(src);
     if (opt_.target_header) {
       Heading h;
       h.title = "Target";
@@ -112,7 +108,7 @@ class Lister {
       h.comps = vec_size;
       h.samp_size = vec_size * 4 / (base_kind(tgt) == DISCRETE ? 2 : 1);
       h.samples = n;
-      h.period = table.sample_period;
+      h.period = double(table.sample_period);
       heading(h);
     }
     const StreamLayout layout = stream_widths(tgt, vec_size, opt_.streams);
@@ -156,7 +152,14 @@ void list_file(const std::string& file, const ListOptions& opt, const Config& cf
   ParmKind tgt = ANON;
   if (auto s = c.get_string("HLIST", "TARGETKIND")) tgt = kind_from_string(*s);
   if (tgt == ANON && opt.format.empty()) check_parm_header(file, c, 1110, 1113);
-  ParmSource src = read_parm_source(file, c);
+  ParmSource src;
+  try {
+    src = read_parm_source(file, c);
+  } catch (HtkError& e) {
+    if (!is_wave_open_failure(e)) throw;
+    if (tgt == WAVEFORM || tgt == ANON) throw e.wrap(1113, "ListWavefromFile: OpenWaveInput failed");
+    throw add_buffer_frames(e).wrap(1150, "ListParms: Config parameters invalid");
+  }
   const bool file_wave = base_kind(src.file_kind) == WAVEFORM;
   if (tgt == WAVEFORM && !file_wave)
     raise(6251, "ListWavefromFile: sample kind of " + src.name + " is not WAVEFORM");

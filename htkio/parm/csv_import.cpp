@@ -169,6 +169,7 @@ ParmSource import_csv(const ExtName& x, const Config& cfg) {
   const int dim = static_cast<int>(feats.size());
   ParmSource src;
   src.name = x.logical;
+  src.format = "CSV";
   src.dim = dim;
   src.file_kind = USER;
   src.header.n_samples = static_cast<int32_t>(n);

@@ -6,6 +6,8 @@
 #include "htkio/parm/csv_import.h"
 #include "htkio/base/error.h"
 #include "htkio/parm/extname.h"
+#include "htkio/parm/waveform_source.h"
+#include "htkio/wave/waveform.h"
 #include "htkio/base/byte_order.h"
 #include "htkio/base/strings.h"
 
@@ -108,6 +110,7 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   ExtName x = parse_extname(file);
   std::string format = to_upper(cfg.string_or("HPARM", "SOURCEFORMAT", "HTK"));
   if (format == "CSV") return import_csv(x, cfg);
+  if (is_waveform_format(format)) return read_waveform_source(x, format, cfg);
   if (format != "HTK")
     raise(6270, "OpenParmChannel: Cannot read parameterised " + format + " data in " + x.logical);
 
@@ -125,6 +128,7 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   src.file_kind = h.kind;
   const ParmKind fk = h.kind;
   const bool is_wave = base_kind(fk) == WAVEFORM;
+  if (is_wave) src.wave_period = h.sample_period;
 
   if (auto sk = cfg.get_string("HPARM", "SOURCEKIND")) {
     ParmKind want = kind_from_string(*sk);
@@ -212,11 +216,21 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   return src;
 }
 
+Observations source_table(const ParmSource& src, ParmKind tgt, const Config& cfg) {
+  if (base_kind(src.obs.kind) != WAVEFORM || base_kind(tgt) == WAVEFORM)
+    return convert_table(src.obs, tgt, cfg, src.name);
+  return convert_table(code_waveform(src, tgt, cfg), tgt, cfg, src.name);
+}
+
+Observations source_observations(const ParmSource& src, ParmKind tgt, const Config& cfg) {
+  return without_null_energy(source_table(src, tgt, cfg));
+}
+
 Observations read_observations(const std::string& file, const Config& cfg) {
   ParmSource src = read_parm_source(file, cfg);
   ParmKind tgt = target_kind(src.file_kind, cfg);
   if (tgt == src.obs.kind) return std::move(src.obs);  // nothing to convert: no copy
-  return convert_observations(src.obs, tgt, cfg, src.name);
+  return source_observations(src, tgt, cfg);
 }
 
 }  // namespace ghtk

@@ -41,6 +41,10 @@ struct ParmSource {
   std::string name;       // logical name (extended names: the part before '=')
   ParmHeader header;      // as in the file
   ParmKind file_kind = 0; // header kind (with _C/_K)
+  std::string format = "HTK";  // file format (SOURCEFORMAT), as HList -h shows it
+  // A waveform's sample period as HTK holds it (100 ns; fractional for
+  // rates such as 22.05 kHz); header.sample_period is it truncated.
+  double wave_period = 0.0;
   int dim = 0;            // components per frame (HTK's srcUsed)
   // The frames (after any [s,e] segment), kind = file kind without _C/_K
   // (IREFC becomes LPREFC, as HTK stores it internally). WAVEFORM data is
@@ -56,7 +60,8 @@ bool natural_write_order(const Config& cfg);
 // SOURCEKIND, the file size against the header, and the CRC of _K files.
 // Errors (HtkError, naming the file): 6310 cannot open, 6313 bad or truncated
 // header / size mismatch / bad segment, 6320 kind differs from SOURCEKIND,
-// 6350 CRC error, 6270 unsupported SOURCEFORMAT.
+// 6350 CRC error, 6270 unsupported SOURCEFORMAT. A waveform SOURCEFORMAT
+// (WAV, NIST, ...) is read by read_waveform_source (waveform_source.h).
 ParmSource read_parm_source(const std::string& file, const Config& cfg);
 
 // Only the header of `file` (HTK's ReadHTKHeader, as the tools' IsWave
@@ -86,12 +91,20 @@ Observations convert_observations(const Observations& src, ParmKind target, cons
 // rows into streams.
 Observations convert_table(const Observations& src, ParmKind target, const Config& cfg,
                            const std::string& name);
+// A table without the column _N suppresses: the observations.
+Observations without_null_energy(Observations table);
 // Column of a table row that _N suppresses (-1 if none).
 int null_energy_column(ParmKind kind, int table_dim);
 
+// The table HParm holds for a source as read, in kind `target`: a waveform
+// source coded first (code_waveform, unless the target is WAVEFORM), then
+// convert_table. source_observations drops the _N energy as well.
+Observations source_table(const ParmSource& src, ParmKind target, const Config& cfg);
+Observations source_observations(const ParmSource& src, ParmKind target, const Config& cfg);
+
 // Reads a parameter file as HParm does for a tool: read_parm_source then
-// conversion to target_kind(). Also accepts SOURCEFORMAT = CSV (see
-// csv_import.h).
+// conversion to target_kind() (waveforms coded on the fly). Also accepts
+// SOURCEFORMAT = CSV (see csv_import.h).
 Observations read_observations(const std::string& file, const Config& cfg);
 
 // Writes as HCopy does: SAVECOMPRESSED, SAVEWITHCRC (default T),

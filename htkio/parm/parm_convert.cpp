@@ -192,7 +192,10 @@ int null_energy_column(ParmKind kind, int table_dim) {
 
 Observations convert_observations(const Observations& src, ParmKind tgt, const Config& cfg,
                                   const std::string& name) {
-  Observations t = convert_table(src, tgt, cfg, name);
+  return without_null_energy(convert_table(src, tgt, cfg, name));
+}
+
+Observations without_null_energy(Observations t) {
   // _N: the observation drops the static energy (or c0).
   const int skip = null_energy_column(t.kind, t.dim());
   if (skip < 0) return t;

@@ -245,9 +245,11 @@ TEST(HVite, DataAndLabelFormatOptions) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(d.out("u2_test_001.rec"),
             "#\n0.650000 121 SIL\n0.970000 121 TVI\n2.200000 121 REL\n3.080000 121 SIL\n");
+  // A parameter file read as WAV is not a RIFF file.
   r = d.recognise("-F WAV -i w.mlf", d.tmp / "one.scp");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("ERROR [+6270]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ERROR [+6251]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not in RIFF format"), std::string::npos) << r.err;
 }
 
 // A dictionary repeating two pronunciations: HTK drops the duplicates

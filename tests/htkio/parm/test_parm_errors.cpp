@@ -136,8 +136,8 @@ TEST(ParmErrors, ImpossibleConversion) {
   expect_names(expect_htk_error([&] { read_observations(d / "a.usr", c3); }), 6322,
                "DELTAWINDOW");
   Config c4;
-  c4.load_text("SOURCEFORMAT = NIST\n", "cfg");
-  expect_names(expect_htk_error([&] { read_observations(d / "a.usr", c4); }), 6270, "NIST");
+  c4.load_text("SOURCEFORMAT = ESIG\n", "cfg");
+  expect_names(expect_htk_error([&] { read_observations(d / "a.usr", c4); }), 6270, "ESIG");
 }
 
 TEST(ParmErrors, WriteFailures) {

@@ -1,0 +1,38 @@
+// Waveform sources in the parameter layer, as HParm's wave channel: files
+// of a waveform SOURCEFORMAT (WAV, NIST, TIMIT, NOHEAD, ALIEN, libsndfile's)
+// read through htkio/wave, and any waveform source (HTK WAVEFORM files too)
+// coded to the target kind's statics with _0/_E through htkio/coding. The
+// rest of the target's qualifiers (_D _A _T _Z _N) are then added as for a
+// parameter file.
+#pragma once
+#include <string>
+
+#include "htkio/base/config.h"
+#include "htkio/base/error.h"
+#include "htkio/parm/extname.h"
+#include "htkio/parm/parm.h"
+
+namespace ghtk {
+
+// Reads a waveform file (format as SOURCEFORMAT names it) as a WAVEFORM
+// source: one column of samples, the header's sample period unless
+// SOURCERATE sets it, a "[s,e]" extended name selecting samples s..e.
+// Errors: 6210 cannot open / segment outside the file, 6230 no sample
+// period, 6320 SOURCEKIND not WAVEFORM, and decode_waveform's.
+ParmSource read_waveform_source(const ExtName& file, const std::string& format,
+                                const Config& cfg);
+
+// HTK reports a waveform that cannot be opened (6213 from HWave, 6230 no
+// sample period) through its callers' frames; true for such an error.
+bool is_wave_open_failure(const HtkError& e);
+// Adds the frames HParm's buffer puts on such a failure when it codes the
+// waveform (OpenAsChannel 6313, OpenBuffer 6316); the tool adds its own.
+HtkError& add_buffer_frames(HtkError& e);
+
+// Codes a WAVEFORM source into `target`'s base kind with its _0 and _E
+// (HParm's ConvertFrame over the file, then ENORMALISE). The frames have
+// kind base|_0|_E and the TARGETRATE period. Errors: 6320 a target that is
+// no parameter kind, 6321 a kind HTK cannot code, CodingOptions' 6371.
+Observations code_waveform(const ParmSource& src, ParmKind target, const Config& cfg);
+
+}  // namespace ghtk
