@@ -74,11 +74,16 @@ ParmSource read_waveform_source(const ExtName& x, const std::string& format, con
   return src;
 }
 
-bool is_wave_open_failure(const HtkError& e) { return e.code() == 6213 || e.code() == 6230; }
+bool is_wave_open_failure(const HtkError& e) {
+  const std::string& text = e.frames().back().text;
+  return (starts_with(text, "OpenWaveInput:") && e.code() != 6210) ||
+         starts_with(text, "OpenAsChannel:");
+}
 
 HtkError& add_buffer_frames(HtkError& e) {
-  return e.wrap(6313, "OpenAsChannel: OpenWaveInput failed")
-      .wrap(6316, "OpenBuffer: OpenAsChannel failed");
+  if (!starts_with(e.frames().back().text, "OpenAsChannel:"))
+    e.wrap(6313, "OpenAsChannel: OpenWaveInput failed");
+  return e.wrap(6316, "OpenBuffer: OpenAsChannel failed");
 }
 
 Observations code_waveform(const ParmSource& src, ParmKind target, const Config& cfg) {

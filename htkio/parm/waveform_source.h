@@ -22,8 +22,9 @@ namespace ghtk {
 ParmSource read_waveform_source(const ExtName& file, const std::string& format,
                                 const Config& cfg);
 
-// HTK reports a waveform that cannot be opened (6213 from HWave, 6230 no
-// sample period) through its callers' frames; true for such an error.
+// HTK reports a waveform that cannot be opened (HWave's OpenWaveInput
+// failing, but for 6210, or OpenAsChannel refusing the source kind) through
+// its callers' frames; true for such an error.
 bool is_wave_open_failure(const HtkError& e);
 // Adds the frames HParm's buffer puts on such a failure when it codes the
 // waveform (OpenAsChannel 6313, OpenBuffer 6316); the tool adds its own.

@@ -100,7 +100,7 @@ std::optional<Waveform> decode_nist_sphere(std::string_view bytes, const WaveRea
   const long header_size = std::atol(h.token().c_str());
   h.skip_line();
   long count = -1, rate = -1, n_bytes = -1;
-  std::string byte_format, coding;
+  std::string byte_format, coding, refused;
   bool interleaved = false;
   for (std::string t = h.token(); t != "end_head"; t = h.token()) {
     if (t == "sample_count") count = h.int_value();
@@ -112,9 +112,13 @@ std::optional<Waveform> decode_nist_sphere(std::string_view bytes, const WaveRea
     else if (t == "channel_count") {
       const long channels = h.int_value();
       if (channels == 2) interleaved = true;
-      else if (channels != 1) h.fail(strf("channel count = %ld", channels));
+      else if (channels != 1) refused = strf("channel count = %ld", channels);
     }
     h.skip_line();
+  }
+  if (!refused.empty()) {
+    refusal = {6251, strf("%s: %s in NIST header of %s", kFn, refused.c_str(), name.c_str())};
+    return std::nullopt;
   }
   if (n_bytes < 1 || n_bytes > 2) h.fail(strf("sample size = %ld", n_bytes));
   if (count < 0)
@@ -142,8 +146,8 @@ std::optional<Waveform> decode_nist_sphere(std::string_view bytes, const WaveRea
     raw = unpack_shortpack(load_bytes(bytes, start, bytes.size() - std::min(start, bytes.size()), name),
                            n, name);
   } else if (coding.find("embedded-shorten") != std::string::npos) {
-    refusal = {6201, "ConvertNISTData: NIST Shorten Compression not implemented (" + name + ")"};
-    return std::nullopt;
+    HtkError e(6201, "ConvertNISTData: NIST Shorten Compression not implemented (" + name + ")");
+    throw e.wrap(6270, "OpenWaveInput: No Convertor for format NIST");
   } else if (coding.find("mu-law-interleaved") != std::string::npos) {
     const std::string_view d = load_bytes(bytes, start, 2 * n, name);
     raw.resize(2 * n);

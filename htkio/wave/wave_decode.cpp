@@ -74,6 +74,7 @@ Waveform decode_waveform(std::string_view bytes, const std::string& format,
     return decode_header_and_data(bytes, format, opt, name);
   } catch (HtkError& e) {
     if (e.code() == 6253) throw e.wrap(6213, "OpenWaveInput: LoadData failed");
+    if (e.code() == 6270) throw;  // already HWave's own frame
     throw e.wrap(6213, "OpenWaveInput: Get[format]HeaderInfo failed");
   }
 }
