@@ -33,8 +33,10 @@ ghtk_room(base htkio/base Boost::program_options Threads::Threads)
 ghtk_room(wave htkio/wave ghtk_base ${SNDFILE_LIBRARY})
 target_include_directories(ghtk_wave PRIVATE ${SNDFILE_INCLUDE_DIR})
 ghtk_room(coding htkio/coding ghtk_base)
-# HTK's float/double rounding is reproduced step by step: no fused multiply-adds.
-target_compile_options(ghtk_coding PRIVATE -ffp-contract=off)
+# HTK's float/double rounding is reproduced step by step: no fused
+# multiply-adds; -O3 vectorises the loops whose iterations are independent
+# (and square roots, once they need not set errno).
+target_compile_options(ghtk_coding PRIVATE -ffp-contract=off -fno-math-errno -O3)
 ghtk_room(parm htkio/parm ghtk_wave ghtk_coding ghtk_base Eigen3::Eigen)
 ghtk_room(labels htkio/labels ghtk_base)
 ghtk_room(slf htkio/slf ghtk_base)

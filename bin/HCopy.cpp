@@ -1,5 +1,7 @@
 // HCopy: copy, convert, cut and join HTK parameter files; import CSV
 // glove captures into USER files.
+#include <malloc.h>
+
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
 #include "htkio/wave/waveform.h"
@@ -31,6 +33,11 @@ long int_value(const OptionValue& o, size_t i, long lo, long hi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file's buffers (a waveform is ~100 kB a second) are taken again from
+  // the heap for the next file instead of being mapped, faulted in and
+  // unmapped each time: a third of HCopy's time otherwise.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   ToolSpec spec;
   spec.name = "HCopy";
   spec.synopsis = "HCopy [options] src [ + src ...] tgt ...";
@@ -39,6 +46,7 @@ int main(int argc, char** argv) {
       {'a', "i", "i", "Take segments from level i labels", "1"},
       {'e', "f", "t", "Stop copying at time t", "EOF"},
       {'i', "s", "mlf", "Write output labels to MLF mlf", "null"},
+      {'j', "i", "N", "Copy N file groups at a time on N threads (GraspHTK)", "1"},
       {'l', "s", "dir", "Write output label files to dir", "current"},
       {'m', "f", "t", "Widen label segments by t", "0"},
       {'n', "i|i", "i [j]", "Copy the i'th [to j'th] label", "off"},
@@ -60,6 +68,7 @@ int main(int argc, char** argv) {
       " numeric). SOURCERATE = sample period in 100ns (default 100000 = 100 Hz).\n";
   return run_tool(argc, argv, spec, [](Args& a, Reporter& rep) {
     CopyOptions opt;
+    int threads = 1;
     opt.trace = static_cast<int>(a.config().int_or("HCOPY", "TRACE", 0));
     if (a.trace()) opt.trace = a.trace();
     opt.source_format = to_upper(a.config().string_or("HCOPY", "SOURCEFORMAT", ""));
@@ -69,6 +78,7 @@ int main(int argc, char** argv) {
         case 'a': opt.aux = static_cast<int>(int_value(o, 0, 1, 100000)) - 1; break;
         case 'e': opt.end = checked_time(o, -kMaxTime); opt.times_set = opt.chop = true; break;
         case 'i': opt.out_mlf = o.values[0]; opt.labels = true; break;
+        case 'j': threads = static_cast<int>(int_value(o, 0, 1, 256)); break;
         case 'l': opt.out_label_dir = o.values[0]; opt.labels = true; break;
         case 'm': opt.margin = checked_time(o, -kMaxTime); opt.chop = true; break;
         case 'n':
@@ -102,18 +112,28 @@ int main(int argc, char** argv) {
     const auto& words = a.positional();
     if (words.size() == 1) raise(1019, "HCopy: Target file or + operator expected");
     Copier copier(opt, a.config(), rep);
+    // The groups before a malformed one are copied first, as HTK does.
+    std::vector<CopyGroup> groups;
+    std::exception_ptr bad_args;
     size_t i = 0;
-    while (words.size() - i > 1) {
-      std::vector<std::string> sources{words[i++]};
-      std::string tgt = words[i++];
-      while (tgt == "+") {
-        if (i >= words.size()) raise(1019, "HCopy: Append file name expected");
-        sources.push_back(words[i++]);
-        if (i >= words.size()) raise(1019, "HCopy: Target file or + operator expected");
-        tgt = words[i++];
+    try {
+      while (words.size() - i > 1) {
+        CopyGroup g;
+        g.sources.push_back(words[i++]);
+        g.target = words[i++];
+        while (g.target == "+") {
+          if (i >= words.size()) raise(1019, "HCopy: Append file name expected");
+          g.sources.push_back(words[i++]);
+          if (i >= words.size()) raise(1019, "HCopy: Target file or + operator expected");
+          g.target = words[i++];
+        }
+        groups.push_back(std::move(g));
       }
-      copier.copy(sources, tgt);
+    } catch (const HtkError&) {
+      bad_args = std::current_exception();
     }
+    copier.copy(std::move(groups), threads);
+    if (bad_args) std::rethrow_exception(bad_args);
     copier.finish();
     if (i < words.size()) rep.warning(1019, "HCopy: Unused args ignored");
     return 0;

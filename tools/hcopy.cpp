@@ -1,6 +1,7 @@
 #include "tools/hcopy.h"
 
 #include "htkio/base/error.h"
+#include "htkio/base/ordered_parallel.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/waveform_source.h"
 #include "htkio/base/strings.h"
@@ -118,15 +119,15 @@ Copier::Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep)
 
 Copier::~Copier() = default;
 
-void Copier::load_labels(const std::string& src) {
-  cur_ = store_->load_for(src);
-  if (!opt_.chop || opt_.times_set) return;
-  // SetLabSeg: the segment comes from the labels.
-  if (cur_.alternatives.empty()) raise(6570, "SetLabSeg: no labels for " + src);
-  if (cur_.alternatives.size() > 1)
-    rep_.warning(1031, strf("SetLabSeg: label lists 2 to %zu will be ignored",
-                            cur_.alternatives.size()));
-  const LabelList& ll = cur_.alternatives[0];
+// The segment (start, end) a source's labels give (SetLabSeg), when they
+// give it (-n, -x without -s/-e).
+void Copier::label_segment(const Transcription& t, const std::string& src, double& start,
+                           double& end, Reporter& rep) const {
+  if (t.alternatives.empty()) raise(6570, "SetLabSeg: no labels for " + src);
+  if (t.alternatives.size() > 1)
+    rep.warning(1031, strf("SetLabSeg: label lists 2 to %zu will be ignored",
+                           t.alternatives.size()));
+  const LabelList& ll = t.alternatives[0];
   const auto& ls = ll.labels;
   const int aux = opt_.aux;
   if (aux > 0) check_level(ll, aux, opt_.label_name.empty() ? "GetAuxLabN" : "GetAuxCase");
@@ -137,8 +138,8 @@ void Copier::load_labels(const std::string& src) {
                               : size_t(aux) <= ls[i].aux_names.size() ? ls[i].aux_names[aux - 1]
                                                                        : std::string();
       if (nm == opt_.label_name && ++k == opt_.label_rep) {
-        opt_.start = double(ls[i].start);
-        opt_.end = double(level_end(ls, i, aux));
+        start = double(ls[i].start);
+        end = double(level_end(ls, i, aux));
         return;
       }
     }
@@ -161,11 +162,11 @@ void Copier::load_labels(const std::string& src) {
                       : strf("GetLabN: %d'th label nonexistent", n));
     return idx[n - 1];
   };
-  opt_.start = double(ls[nth(st)].start);
-  opt_.end = double(level_end(ls, nth(en), aux));
+  start = double(ls[nth(st)].start);
+  end = double(level_end(ls, nth(en), aux));
 }
 
-ParmSource Copier::read_source(const std::string& src, bool first) {
+ParmSource Copier::read_source(const std::string& src, bool first) const {
   try {
     return read_parm_source(src, cfg_);
   } catch (HtkError& e) {
@@ -179,11 +180,18 @@ ParmSource Copier::read_source(const std::string& src, bool first) {
   }
 }
 
-void Copier::open_source(const std::string& src, bool first) {
-  // Labels and traces use the logical part of an extended name, as HTK.
-  if (opt_.labels) load_labels(parse_extname(src).logical);
+void Copier::open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) const {
+  const std::string& src = g.sources[i];
+  const bool first = i == 0;
   if (first && tgt_kind_ == ANON && opt_.source_format.empty())
     check_parm_header(src, cfg_, 1011, 1013);  // HCopy's IsWave
+  Transcription cur;
+  double start = opt_.start, end = opt_.end;
+  if (opt_.labels) {
+    cur = std::move(g.labels[i]);
+    if (opt_.chop && !opt_.times_set)
+      label_segment(cur, parse_extname(src).logical, start, end, rep);
+  }
   ParmSource in = read_source(src, first);
   const bool file_wave = base_kind(in.file_kind) == WAVEFORM;
   const bool wave = first ? (tgt_kind_ == WAVEFORM || (tgt_kind_ == ANON && file_wave))
@@ -199,70 +207,77 @@ void Copier::open_source(const std::string& src, bool first) {
     obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_);
   }
   if (!first) {
-    if (obs.sample_period != out_.sample_period)
+    if (obs.sample_period != g.out.sample_period)
       raise(1032, strf("%s: Input file %s has inconsistent sample rate",
                        wave ? "AppendWave" : "AppendParm", src.c_str()));
-    if (base_kind(obs.kind) != base_kind(out_.kind) || obs.dim() != out_.dim())
+    if (base_kind(obs.kind) != base_kind(g.out.kind) || obs.dim() != g.out.dim())
       raise(1032, "AppendParm: Input file " + src + " has inconsistent tgt format");
   }
   if (opt_.chop) {
-    double st = opt_.start, en = opt_.end;
-    obs = chop_observations(obs, st, en, opt_.margin, in.name);
-    if (opt_.labels) chop_labels(cur_, st, en, double(obs.sample_period));
+    obs = chop_observations(obs, start, end, opt_.margin, in.name);
+    if (opt_.labels) chop_labels(cur, start, end, double(obs.sample_period));
   }
   if (opt_.trace & 2) {  // HCopy's T_KINDS trace
     const char* fmt = opt_.source_format.empty() ? "HTK" : opt_.source_format.c_str();
     if (first)
-      rep_.printf("Source file format: %s [%s]\nTarget file format: HTK [%s]\n"
-                  "Source rate: %.0f Target rate: %.0f \n",
-                  fmt, kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str(),
-                  double(in.header.sample_period), double(obs.sample_period));
+      rep.printf("Source file format: %s [%s]\nTarget file format: HTK [%s]\n"
+                 "Source rate: %.0f Target rate: %.0f \n",
+                 fmt, kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str(),
+                 double(in.header.sample_period), double(obs.sample_period));
     else
-      rep_.printf("Appending file %s format: %s [%s]->[%s]\n", src.c_str(), fmt,
-                  kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str());
+      rep.printf("Appending file %s format: %s [%s]->[%s]\n", src.c_str(), fmt,
+                 kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str());
   }
   const double len = obs.frames() * double(obs.sample_period);
   if (first) {
-    out_ = std::move(obs);
-    if (tgt_kind_ == ANON || !wave) tgt_kind_ = out_.kind;
+    g.out = std::move(obs);
   } else {
-    FrameMatrix joined(out_.frames() + obs.frames(), out_.dim());
-    joined << out_.data, obs.data;
-    out_.data = std::move(joined);
+    FrameMatrix joined(g.out.frames() + obs.frames(), g.out.dim());
+    joined << g.out.data, obs.data;
+    g.out.data = std::move(joined);
   }
-  if (opt_.labels) {
-    if (!have_trans_) {
-      trans_ = cur_;
-      have_trans_ = true;
-    } else {
-      if (cur_.alternatives.size() > trans_.alternatives.size())
-        raise(1031, "AppendLabs: lablist has no target to append to");
-      for (size_t a = 0; a < cur_.alternatives.size(); ++a)
-        for (Label l : cur_.alternatives[a].labels) {
-          l.start = static_cast<int64_t>(double(l.start) + offset_);
-          l.end = static_cast<int64_t>(double(l.end) + offset_);
-          trans_.alternatives[a].labels.push_back(l);
-        }
-    }
-    offset_ += len;
+  if (!opt_.labels) return;
+  if (first) {
+    g.trans = std::move(cur);
+    g.have_trans = true;
+  } else {
+    if (cur.alternatives.size() > g.trans.alternatives.size())
+      raise(1031, "AppendLabs: lablist has no target to append to");
+    for (size_t a = 0; a < cur.alternatives.size(); ++a)
+      for (Label l : cur.alternatives[a].labels) {
+        l.start = static_cast<int64_t>(double(l.start) + offset);
+        l.end = static_cast<int64_t>(double(l.end) + offset);
+        g.trans.alternatives[a].labels.push_back(l);
+      }
   }
+  offset += len;
 }
 
-void Copier::copy(const std::vector<std::string>& sources, const std::string& target) {
-  offset_ = 0.0;
-  have_trans_ = false;
-  trans_ = Transcription();
-  for (size_t i = 0; i < sources.size(); ++i) open_source(sources[i], i == 0);
-  write_observations(target, out_, cfg_);
+void Copier::load_labels(CopyGroup& g) const {
+  if (!opt_.labels) return;
+  // Labels use the logical part of an extended name, as HTK; the label
+  // store is searched in file order.
+  for (const std::string& src : g.sources) g.labels.push_back(store_->load_for(parse_extname(src).logical));
+}
+
+void Copier::make(CopyGroup& g) const {
+  Reporter rep(rep_.tool(), &g.log, rep_.trace());
+  double offset = 0.0;
+  for (size_t i = 0; i < g.sources.size(); ++i) open_source(g, i, offset, rep);
+}
+
+void Copier::save(CopyGroup& g) {
+  rep_.print(g.log);
+  write_observations(g.target, g.out, cfg_);
   if (opt_.trace & 1) {
     // HCopy's trace: the words of the group, wrapped after trace_width.
     std::vector<std::string> words;
-    for (size_t i = 0; i < sources.size(); ++i) {
+    for (size_t i = 0; i < g.sources.size(); ++i) {
       if (i) words.push_back("+");
-      words.push_back(parse_extname(sources[i]).logical);
+      words.push_back(parse_extname(g.sources[i]).logical);
     }
     words.push_back("->");
-    words.push_back(target);
+    words.push_back(g.target);
     std::string line;
     int len = 0;
     for (size_t i = 0; i < words.size(); ++i) {
@@ -276,17 +291,42 @@ void Copier::copy(const std::vector<std::string>& sources, const std::string& ta
     if (len > 0) line += "\n";
     rep_.print(line);
   }
-  if (have_trans_) {
-    std::string dir = opt_.out_label_dir.empty() ? dir_of(target) : opt_.out_label_dir;
-    std::string lab = join_path(dir, strip_extension(base_name(target)));
+  if (g.have_trans) {
+    std::string dir = opt_.out_label_dir.empty() ? dir_of(g.target) : opt_.out_label_dir;
+    std::string lab = join_path(dir, strip_extension(base_name(g.target)));
     if (!opt_.label_ext.empty()) lab += "." + opt_.label_ext;
-    if (trans_.alternatives.empty() || trans_.alternatives[0].labels.empty())
+    if (g.trans.alternatives.empty() || g.trans.alternatives[0].labels.empty())
       rep_.warning(1031, "SaveLabs: No labels in transcription " + lab);
     if (mlf_)
-      mlf_->add(lab, trans_);
+      mlf_->add(lab, g.trans);
     else
-      write_label_file(lab, trans_, label_opts_);
+      write_label_file(lab, g.trans, label_opts_);
   }
+}
+
+void Copier::copy(std::vector<CopyGroup> groups, int threads) {
+  if (groups.empty()) return;
+  // The first group fixes HCopy's target kind (its tgtPK: a waveform copy
+  // or not) for the rest, so it runs alone; the rest run on `threads` and
+  // are saved in order.
+  auto fail = [&](CopyGroup& g) { rep_.print(g.log); };
+  CopyGroup& first = groups[0];
+  try {
+    load_labels(first);
+    make(first);
+  } catch (...) {
+    fail(first);
+    throw;
+  }
+  save(first);
+  tgt_kind_ = first.out.kind;
+  first = CopyGroup();
+  run_in_order<CopyGroup>(
+      groups.size() - 1, threads, [&](size_t i, CopyGroup& g) {
+        g = std::move(groups[i + 1]);
+        load_labels(g);
+      },
+      [&](int, CopyGroup& g) { make(g); }, [&](CopyGroup& g) { save(g); }, fail);
 }
 
 void Copier::finish() {

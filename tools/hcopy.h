@@ -38,29 +38,43 @@ struct CopyOptions {
 Observations chop_observations(const Observations& obs, double& start, double& end,
                                double margin, const std::string& name);
 
+// One group "src1 [+ src2 ...] tgt", and what copying it makes.
+struct CopyGroup {
+  std::vector<std::string> sources;
+  std::string target;
+  std::vector<Transcription> labels;  // each source's, looked up in order
+  Observations out;          // the joined, converted, chopped data
+  Transcription trans;       // its labels (when label output is wanted)
+  bool have_trans = false;
+  std::string log;           // trace lines and warnings, printed in order
+};
+
 class Copier {
  public:
   Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep);
   ~Copier();
-  // One group "src1 [+ src2 ...] tgt". Throws HtkError on any failure; the
-  // target is written only when everything succeeded.
-  void copy(const std::vector<std::string>& sources, const std::string& target);
+  // Copies the groups in order; with threads > 1 the groups after the first
+  // are read and coded on that many threads (labels are looked up, targets
+  // written and traces printed in order, so the output is the same). Throws
+  // HtkError on the first failure; the groups before it are written, its
+  // target is not.
+  void copy(std::vector<CopyGroup> groups, int threads = 1);
   // Writes the -i MLF (if any).
   void finish();
 
  private:
-  ParmSource read_source(const std::string& src, bool first);
-  void open_source(const std::string& src, bool first);
-  void load_labels(const std::string& src);
+  ParmSource read_source(const std::string& src, bool first) const;
+  void label_segment(const Transcription& t, const std::string& src, double& start,
+                     double& end, Reporter& rep) const;
+  void open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) const;
+  void load_labels(CopyGroup& g) const;
+  void make(CopyGroup& g) const;
+  void save(CopyGroup& g);
 
   CopyOptions opt_;
   Config cfg_;
   Reporter& rep_;
-  ParmKind tgt_kind_ = ANON;  // HCopy's tgtPK: config, then the first file's target
-  Observations out_;
-  double offset_ = 0.0;       // length of the files appended so far
-  Transcription trans_, cur_;
-  bool have_trans_ = false;
+  ParmKind tgt_kind_ = ANON;  // HCopy's tgtPK: config, then the first group's kind
   std::unique_ptr<LabelStore> store_;
   std::unique_ptr<MlfWriter> mlf_;
   LabelOptions label_opts_;

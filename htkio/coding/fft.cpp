@@ -34,7 +34,7 @@ RealFft::RealFft(int n) : n_(n) {
   // HTK's bit reversal over 1-based floats s[1..n], as index pairs.
   for (int ii = 1, j = 1; ii <= n / 2; ++ii) {
     const int i = 2 * ii - 1;
-    if (j > i) swaps_.emplace_back(i - 1, j - 1);
+    if (j > i) swaps_.emplace_back((i - 1) / 2, (j - 1) / 2);
     int m = n / 2;
     while (m >= 2 && j > m) {
       j -= m;
@@ -49,46 +49,71 @@ RealFft::RealFft(int n) : n_(n) {
   real_wi_.erase(real_wi_.begin());
 }
 
-void RealFft::transform(float* x) const {
-  const int n = n_;
+namespace {
+
+// One butterfly of HTK's FFT: twiddle (wr, wi) on values i and j.
+__attribute__((always_inline)) inline void butterfly(float& ri, float& ii, float& rj, float& ij, double wr, double wi) {
+  const double xre = wr * rj - wi * ij;
+  const double xri = wr * ij + wi * rj;
+  rj = float(ri - xre);
+  ij = float(ii - xri);
+  ri = float(ri + xre);
+  ii = float(ii + xri);
+}
+
+// The stages of a short span (1 or 2): the loop runs over the blocks, so
+// that it is long enough to run in vectors.
+template <int Span>
+__attribute__((always_inline)) inline void short_stage(float* __restrict re, float* __restrict im, int half, const double* wr,
+                 const double* wi) {
+  for (int b = 0; b < half; b += 2 * Span)
+    for (int t = 0; t < Span; ++t)
+      butterfly(re[b + t], im[b + t], re[b + t + Span], im[b + t + Span], wr[t], wi[t]);
+}
+
+}  // namespace
+
+// Wider vectors where the processor has them: the same IEEE operations
+// (no fused multiply-add), so the same values.
+__attribute__((target_clones("avx2", "default")))
+void RealFft::transform(float* re, float* im) const {
+  const int half = n_ / 2;
   for (const auto& [i, j] : swaps_) {
-    std::swap(x[i], x[j]);
-    std::swap(x[i + 1], x[j + 1]);
+    std::swap(re[i], re[j]);
+    std::swap(im[i], im[j]);
   }
-  // Butterflies; s is HTK's 1-based view.
-  float* s = x - 1;
-  size_t w = 0;
-  for (int limit = 2; limit < n; limit *= 2) {
-    const int inc = 2 * limit;
-    for (int ii = 1; ii <= limit / 2; ++ii, ++w) {
-      const double wr = wr_[w], wi = wi_[w];
-      const int m = 2 * ii - 1;
-      const int last = m + (n - m) / inc * inc;
-      for (int i = m; i <= last; i += inc) {
-        const int j = i + limit;
-        const double xre = wr * s[j] - wi * s[j + 1];
-        const double xri = wr * s[j + 1] + wi * s[j];
-        s[j] = float(s[i] - xre);
-        s[j + 1] = float(s[i + 1] - xri);
-        s[i] = float(s[i] + xre);
-        s[i + 1] = float(s[i + 1] + xri);
-      }
+  // Stage by stage, blocks of 2L values, butterflies t and t + L with the
+  // t-th twiddle (HTK's loop runs the same butterflies twiddle by twiddle).
+  const double* wr = wr_.data();
+  const double* wi = wi_.data();
+  int span = 1;
+  if (span < half) short_stage<1>(re, im, half, wr, wi);
+  wr += span, wi += span, span *= 2;
+  if (span < half) short_stage<2>(re, im, half, wr, wi);
+  wr += span, wi += span, span *= 2;
+  for (; span < half; wr += span, wi += span, span *= 2) {
+    for (int b = 0; b < half; b += 2 * span) {
+      float* __restrict ri = re + b;
+      float* __restrict ii = im + b;
+      float* __restrict rj = ri + span;
+      float* __restrict ij = ii + span;
+      for (int t = 0; t < span; ++t) butterfly(ri[t], ii[t], rj[t], ij[t], wr[t], wi[t]);
     }
   }
-  const int half = n / 2;
-  for (int i = 2; i <= half / 2; ++i) {
-    const int i1 = i + i - 1, i2 = i1 + 1, i3 = half + half + 3 - i2, i4 = i3 + 1;
-    const double wrs = real_wr_[i - 2], wis = real_wi_[i - 2];
-    const double xr1 = float(s[i1] + s[i3]) / 2.0, xi1 = float(s[i2] - s[i4]) / 2.0;
-    const double xr2 = float(s[i2] + s[i4]) / 2.0, xi2 = float(s[i3] - s[i1]) / 2.0;
-    s[i1] = float(xr1 + wrs * xr2 - wis * xi2);
-    s[i2] = float(xi1 + wrs * xi2 + wis * xr2);
-    s[i3] = float(xr1 - wrs * xr2 + wis * xi2);
-    s[i4] = float(-xi1 + wrs * xi2 + wis * xr2);
+  // Realft's unpacking of the half-length transform: bins c and half - c.
+  for (int c = 1; c < half / 2; ++c) {
+    const int d = half - c;
+    const double wrs = real_wr_[c - 1], wis = real_wi_[c - 1];
+    const double xr1 = float(re[c] + re[d]) / 2.0, xi1 = float(im[c] - im[d]) / 2.0;
+    const double xr2 = float(im[c] + im[d]) / 2.0, xi2 = float(re[d] - re[c]) / 2.0;
+    re[c] = float(xr1 + wrs * xr2 - wis * xi2);
+    im[c] = float(xi1 + wrs * xi2 + wis * xr2);
+    re[d] = float(xr1 - wrs * xr2 + wis * xi2);
+    im[d] = float(-xi1 + wrs * xi2 + wis * xr2);
   }
-  const float xr1 = s[1];
-  s[1] = float(double(xr1) + s[2]);
-  s[2] = 0.0f;
+  const float xr1 = re[0];
+  re[0] = float(double(xr1) + im[0]);
+  im[0] = 0.0f;
 }
 
 }  // namespace ghtk

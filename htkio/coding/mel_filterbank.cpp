@@ -59,6 +59,7 @@ MelFilterbank::MelFilterbank(const FilterbankSpec& spec) : spec_(spec) {
   }
   // cf(c) is HTK's 1-based centre frequency.
   auto cf = [&](int c) { return centre_[c - 1]; };
+  ek_.assign(nby2, 0.0f);
   lo_chan_.assign(nby2, -1);
   lo_wt_.assign(nby2, 0.0f);
   for (int k = 1, chan = 1; k <= nby2; ++k) {
@@ -75,19 +76,45 @@ MelFilterbank::MelFilterbank(const FilterbankSpec& spec) : spec_(spec) {
   }
 }
 
-void MelFilterbank::apply(const float* x, float* fbank) const {
+void MelFilterbank::apply(const float* re, const float* im, float* fbank) {
   const int nch = spec_.num_chans;
-  for (int c = 0; c < nch; ++c) fbank[c] = 0.0f;
-  // fb(c) is HTK's 1-based channel c.
-  float* fb = fbank - 1;
-  for (int k = klo_; k <= khi_; ++k) {
-    const float t1 = x[2 * k - 2], t2 = x[2 * k - 1];
-    const float ek = spec_.use_power ? t1 * t1 + t2 * t2 : float(std::sqrt(double(t1 * t1 + t2 * t2)));
-    const int bin = lo_chan_[k - 1];
-    const float lo = lo_wt_[k - 1] * ek;
-    if (bin > 0) fb[bin] += lo;
-    if (bin < nch) fb[bin + 1] += ek - lo;
+  // The bins' magnitudes (or powers) first, side by side: a float square
+  // root is the double one rounded, as HTK takes it.
+  float* ek = ek_.data();
+  for (int k = klo_ - 1; k < khi_; ++k) {
+    const float p = re[k] * re[k] + im[k] * im[k];
+    ek[k] = spec_.use_power ? p : std::sqrt(p);
   }
+  for (int c = 0; c < nch; ++c) fbank[c] = 0.0f;
+  // fb(c) is HTK's 1-based channel c. A bin adds to its lower channel `bin`
+  // and to bin + 1, and bins run up the channels, so the two channels being
+  // filled are kept in registers: every channel still sums its terms in
+  // HTK's order.
+  float* fb = fbank - 1;
+  auto store = [&](int c, float v) {
+    if (c >= 1 && c <= nch) fb[c] = v;
+  };
+  int cur = -2;
+  float lo_acc = 0.0f, hi_acc = 0.0f;  // channels cur and cur + 1
+  for (int k = klo_ - 1; k < khi_; ++k) {
+    const int bin = lo_chan_[k];
+    if (bin != cur) {
+      store(cur, lo_acc);
+      if (bin == cur + 1) {
+        lo_acc = hi_acc;
+      } else {
+        store(cur + 1, hi_acc);
+        lo_acc = 0.0f;
+      }
+      hi_acc = 0.0f;
+      cur = bin;
+    }
+    const float lo = lo_wt_[k] * ek[k];
+    lo_acc += lo;
+    hi_acc += ek[k] - lo;
+  }
+  store(cur, lo_acc);
+  store(cur + 1, hi_acc);
   if (!spec_.take_logs) return;
   for (int c = 0; c < nch; ++c) fbank[c] = float(std::log(double(fbank[c] < 1.0f ? 1.0f : fbank[c])));
 }

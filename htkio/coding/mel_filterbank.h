@@ -26,8 +26,8 @@ class MelFilterbank {
   int num_chans() const { return spec_.num_chans; }
   // The centre frequencies in mel, channels 1..num_chans+1 at [0..num_chans].
   const std::vector<float>& centres() const { return centre_; }
-  // The channels from an HTK packed spectrum (RealFft's output).
-  void apply(const float* spectrum, float* fbank) const;
+  // The channels from a spectrum as RealFft leaves it (bin k: re[k], im[k]).
+  void apply(const float* re, const float* im, float* fbank);
 
  private:
   FilterbankSpec spec_;
@@ -36,6 +36,7 @@ class MelFilterbank {
   std::vector<float> centre_;
   std::vector<int> lo_chan_;       // per 1-based bin (index k-1): lower channel, -1 unused
   std::vector<float> lo_wt_;       // per bin: weight of the lower channel
+  std::vector<float> ek_;          // work space: the bins' magnitudes
 };
 
 }  // namespace ghtk

@@ -78,10 +78,17 @@ int WaveCoder::analyse(float* s, float* out, float& energy) {
   }
   energy = 0.0f;
   for (int k = 0; k < n; ++k) energy += s[k] * s[k];
-  std::copy(s, s + n, spectrum_.begin());
-  std::fill(spectrum_.begin() + n, spectrum_.end(), 0.0f);
-  fft_->transform(spectrum_.data());
-  fbank_->apply(spectrum_.data(), chans_.data());
+  // The frame, zero-padded, as the FFT's complex input: even samples are
+  // the real parts, odd ones the imaginary parts.
+  const int half = fft_->size() / 2;
+  float* re = spectrum_.data();
+  float* im = re + half;
+  for (int c = 0; c < half; ++c) {
+    re[c] = 2 * c < n ? s[2 * c] : 0.0f;
+    im[c] = 2 * c + 1 < n ? s[2 * c + 1] : 0.0f;
+  }
+  fft_->transform(re, im);
+  fbank_->apply(re, im, chans_.data());
   const float scale = float(opt_.cep_scale);
   int used = statics_;
   if (a == Analysis::FBank || a == Analysis::MelSpec) {

@@ -118,3 +118,41 @@ TEST(WaveGolden, HtkDemoByteForByte) {
   }
   EXPECT_EQ(n, 10);
 }
+
+// -j N (GraspHTK): the groups after the first are coded on N threads; the
+// files, the trace and the MLF are the same for any N, and a failing group
+// stops the run with the groups before it written and none after.
+TEST(WaveThreads, SameOutputForAnyThreadCount) {
+  TempDir d;
+  make_workdir(d);
+  std::string groups, mlf = "#!MLF!#\n";
+  for (int k = 0; k < 6; ++k)
+    for (const char* f : {"speech16k", "tonenoise16k", "speech8k"}) {
+      const std::string out = std::string(f) + "_" + std::to_string(k);
+      groups += std::string(" in/") + f + ".wav o/" + out + ".mfc";
+      mlf += std::string("\"*/") + f + ".lab\"\n0 1000000 a\n1000000 2000000 b\n.\n";
+    }
+  spit(d / "in.mlf", mlf);
+  std::string first;
+  for (int threads : {1, 2, 3}) {
+    run("rm -rf o && mkdir o", d.path());
+    const RunResult r = run(tool("HCopy") + " -j " + std::to_string(threads) +
+                                " -T 3 -C cfg/mfcc_0_d_a.cfg -I in.mlf -i o/out.mlf" + groups,
+                            d.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string all = r.out + run("cat o/*", d.path()).out;
+    if (threads == 1) first = all;
+    EXPECT_TRUE(all == first) << threads << " threads";
+  }
+  EXPECT_NE(first.find("Source file format: WAV [WAVEFORM]"), std::string::npos);
+  EXPECT_EQ(slurp(d / "o/speech8k_0.mfc"), slurp(frontend("out/mfcc_0_d_a_8k.mfc")));
+
+  run("rm -rf o && mkdir o", d.path());
+  const RunResult bad = run(tool("HCopy") + " -j 2 -C cfg/mfcc_0_d_a.cfg in/speech8k.wav o/a.mfc "
+                                "in/truncated.wav o/b.mfc in/speech16k.wav o/c.mfc",
+                            d.path());
+  EXPECT_EQ(bad.status, 26) << bad.err;
+  EXPECT_TRUE(fs::exists(d / "o/a.mfc"));
+  EXPECT_FALSE(fs::exists(d / "o/b.mfc") || fs::exists(d / "o/c.mfc"));
+  EXPECT_EQ(run(tool("HCopy") + " -j 0 in/speech8k.wav o/x.wav", d.path()).status, 5022 % 256);
+}

@@ -50,18 +50,22 @@ TEST(RealFft, MatchesADiscreteFourierTransform) {
   const int n = 64;
   std::vector<float> x(n);
   for (int i = 0; i < n; ++i) x[i] = float(std::cos(0.3 * i) + 0.5 * std::sin(1.7 * i) + (i % 7));
-  std::vector<float> y = x;
-  RealFft(n).transform(y.data());
+  std::vector<float> re(n / 2), im(n / 2);
+  for (int c = 0; c < n / 2; ++c) {
+    re[c] = x[2 * c];
+    im[c] = x[2 * c + 1];
+  }
+  RealFft(n).transform(re.data(), im.data());
   for (int k = 1; k < n / 2; ++k) {
     std::complex<double> sum = 0.0;
     for (int t = 0; t < n; ++t) sum += double(x[t]) * std::polar(1.0, 2 * M_PI * k * t / n);
-    EXPECT_NEAR(y[2 * k], sum.real(), 1e-4 * std::abs(sum) + 1e-3) << k;
-    EXPECT_NEAR(y[2 * k + 1], sum.imag(), 1e-4 * std::abs(sum) + 1e-3) << k;
+    EXPECT_NEAR(re[k], sum.real(), 1e-4 * std::abs(sum) + 1e-3) << k;
+    EXPECT_NEAR(im[k], sum.imag(), 1e-4 * std::abs(sum) + 1e-3) << k;
   }
   double dc = 0.0;
   for (float v : x) dc += v;
-  EXPECT_NEAR(y[0], dc, 1e-3);
-  EXPECT_EQ(y[1], 0.0f);  // HTK drops the Nyquist term
+  EXPECT_NEAR(re[0], dc, 1e-3);
+  EXPECT_EQ(im[0], 0.0f);  // HTK drops the Nyquist term
   EXPECT_EQ(expect_htk_error([] { RealFft(48); }).code(), 5321);
 }
 
@@ -77,9 +81,14 @@ TEST(MelFilterbank, AToneFillsTheChannelsAroundIt) {
   const std::vector<float> ham = hamming_window(400);
   for (int i = 0; i < 400; ++i) x[i] *= ham[i];
   x.resize(512, 0.0f);
-  fft.transform(x.data());
+  std::vector<float> re(256), im(256);
+  for (int c = 0; c < 256; ++c) {
+    re[c] = x[2 * c];
+    im[c] = x[2 * c + 1];
+  }
+  fft.transform(re.data(), im.data());
   std::vector<float> ch(20);
-  fb.apply(x.data(), ch.data());
+  fb.apply(re.data(), im.data(), ch.data());
   // 1 kHz is 1000 mel; the centres run up to 2840 mel in 21 steps.
   const int peak = int(std::max_element(ch.begin(), ch.end()) - ch.begin());
   const float mel = fb.centres()[peak];
