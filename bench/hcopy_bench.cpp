@@ -5,12 +5,13 @@
 // pauses), runs our HCopy on it with -j 1 and -j 2 and, with --htk, HTK
 // 3.4.1's HCopy on the same files, and prints frames per second of CPU time
 // (per core) and of wall time, the ratio to HTK, and whether the outputs
-// are byte-identical.
+// are byte-identical. Each figure is the best of --reps runs.
 //
-//   hcopy_bench [--files N] [--seconds S] [--keep DIR] [--htk /path/to/HTK/HCopy]
-//               [--ours /path/to/HCopy]
+//   hcopy_bench [--files N] [--seconds S] [--reps R] [--keep DIR]
+//               [--htk /path/to/HTK/HCopy] [--ours /path/to/HCopy]
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -114,6 +115,7 @@ std::string arg_after(int argc, char** argv, const char* name, const std::string
 int main(int argc, char** argv) {
   const int n_files = std::atoi(arg_after(argc, argv, "--files", "150").c_str());
   const double seconds = std::atof(arg_after(argc, argv, "--seconds", "3").c_str());
+  const int reps = std::max(1, std::atoi(arg_after(argc, argv, "--reps", "3").c_str()));
   const std::string htk = arg_after(argc, argv, "--htk", "");
   const std::string self = argv[0];
   const std::string ours =
@@ -148,21 +150,34 @@ int main(int argc, char** argv) {
     std::printf("%-24s %7.3f s CPU %9.0f frames/s per core | %7.3f s wall %9.0f frames/s%s\n",
                 label, t.cpu, frames / t.cpu, t.wall, frames / t.wall, t.ok ? "" : "  [FAILED]");
   };
+  // Each run writes into an emptied folder; the runs alternate, and the
+  // best of `reps` counts (the machine may be shared).
   const std::string cfg = " -C " + dir + "/config -S ";
-  const Timing o1 = timed(ours + cfg + dir + "/ours1.scp");
-  report("GraspHTK HCopy -j 1", o1);
-  const Timing o2 = timed(ours + " -j 2" + cfg + dir + "/ours2.scp");
-  report("GraspHTK HCopy -j 2", o2);
+  const std::string cmds[3] = {ours + cfg + dir + "/ours1.scp", ours + " -j 2" + cfg + dir + "/ours2.scp",
+                               htk.empty() ? "" : htk + cfg + dir + "/htk.scp"};
+  Timing best[3];
+  for (int rep = 0; rep < reps; ++rep)
+    for (int k = 0; k < 3; ++k) {
+      if (cmds[k].empty()) continue;
+      std::system(("rm -rf " + dir + "/" + outs[k] + " && mkdir " + dir + "/" + outs[k]).c_str());
+      const Timing t = timed(cmds[k]);
+      if (rep == 0 || t.cpu < best[k].cpu) best[k].cpu = t.cpu;
+      if (rep == 0 || t.wall < best[k].wall) best[k].wall = t.wall;
+      best[k].ok = t.ok && (rep == 0 || best[k].ok);
+    }
+  std::printf("best of %d runs each:\n", reps);
+  report("GraspHTK HCopy -j 1", best[0]);
+  report("GraspHTK HCopy -j 2", best[1]);
   const bool same_j = std::system(("diff -r -q " + dir + "/ours1 " + dir + "/ours2 > /dev/null").c_str()) == 0;
-  std::printf("-j 2: %.2fx the -j 1 wall speed; outputs %s\n", o1.wall / o2.wall,
+  std::printf("-j 2: %.2fx the -j 1 wall speed; outputs %s\n", best[0].wall / best[1].wall,
               same_j ? "byte-identical" : "DIFFER");
   if (!htk.empty()) {
-    const Timing h = timed(htk + cfg + dir + "/htk.scp");
-    report("HTK 3.4.1 HCopy", h);
+    report("HTK 3.4.1 HCopy", best[2]);
     const bool same = std::system(("diff -r -q " + dir + "/ours1 " + dir + "/htk > /dev/null").c_str()) == 0;
     std::printf("GraspHTK / HTK, frames per CPU second: %.2fx (one core); -j 2 wall: %.2fx; "
                 "outputs %s\n",
-                h.cpu / o1.cpu, h.wall / o2.wall, same ? "byte-identical to HTK's" : "DIFFER from HTK's");
+                best[2].cpu / best[0].cpu, best[2].wall / best[1].wall,
+                same ? "byte-identical to HTK's" : "DIFFER from HTK's");
   }
   if (!keep) std::system(("rm -rf " + dir).c_str());
   return 0;

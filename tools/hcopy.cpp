@@ -260,15 +260,31 @@ void Copier::load_labels(CopyGroup& g) const {
   for (const std::string& src : g.sources) g.labels.push_back(store_->load_for(parse_extname(src).logical));
 }
 
+// HTK's frame on a target that cannot be saved.
+HtkError& Copier::save_error(HtkError& e, const CopyGroup& g) const {
+  const bool wave = base_kind(g.out.kind) == WAVEFORM;
+  return e.wrap(1014, strf("PutTargetFile: Could not save %s file %s", wave ? "waveform" : "parm",
+                           g.target.c_str()));
+}
+
 void Copier::make(CopyGroup& g) const {
   Reporter rep(rep_.tool(), &g.log, rep_.trace());
   double offset = 0.0;
   for (size_t i = 0; i < g.sources.size(); ++i) open_source(g, i, offset, rep);
+  try {
+    g.bytes = parm_file_bytes(g.target, g.out, cfg_);
+  } catch (HtkError& e) {
+    throw save_error(e, g);
+  }
 }
 
 void Copier::save(CopyGroup& g) {
   rep_.print(g.log);
-  write_observations(g.target, g.out, cfg_);
+  try {
+    write_parm_bytes(g.target, g.bytes);
+  } catch (HtkError& e) {
+    throw save_error(e, g);
+  }
   if (opt_.trace & 1) {
     // HCopy's trace: the words of the group, wrapped after trace_width.
     std::vector<std::string> words;

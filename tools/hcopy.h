@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "htkio/base/config.h"
+#include "htkio/base/error.h"
 #include "htkio/labels/label.h"
 #include "htkio/parm/parm.h"
 #include "htkio/base/report.h"
@@ -46,6 +47,7 @@ struct CopyGroup {
   Observations out;          // the joined, converted, chopped data
   Transcription trans;       // its labels (when label output is wanted)
   bool have_trans = false;
+  std::string bytes;         // the target file's contents
   std::string log;           // trace lines and warnings, printed in order
 };
 
@@ -69,6 +71,7 @@ class Copier {
   void open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) const;
   void load_labels(CopyGroup& g) const;
   void make(CopyGroup& g) const;
+  HtkError& save_error(HtkError& e, const CopyGroup& g) const;
   void save(CopyGroup& g);
 
   CopyOptions opt_;

@@ -76,8 +76,9 @@ int WaveCoder::analyse(float* s, float* out, float& energy) {
     }
     return statics_;
   }
-  energy = 0.0f;
-  for (int k = 0; k < n; ++k) energy += s[k] * s[k];
+  energy = 0.0f;  // the windowed frame's, when _E takes it rather than the raw one
+  if (target_.energy && !opt_.raw_energy)
+    for (int k = 0; k < n; ++k) energy += s[k] * s[k];
   // The frame, zero-padded, as the FFT's complex input: even samples are
   // the real parts, odd ones the imaginary parts.
   const int half = fft_->size() / 2;

@@ -67,9 +67,17 @@ bool natural_read_order(const Config& cfg) { return order_flag(cfg, "NATURALREAD
 bool natural_write_order(const Config& cfg) { return order_flag(cfg, "NATURALWRITEORDER"); }
 
 uint16_t parm_crc(const unsigned char* data, size_t n_words16, bool big_endian) {
-  uint32_t crc = 0;
-  for (size_t i = 0; i < n_words16; ++i)
-    crc = (crc * 65536u + bytes::get16(data + 2 * i, big_endian)) % 36897u;
+  // HTK's crc = (crc * 65536 + word) % 36897, word by word; three words at a
+  // time give the same remainder (crc < 2^16, so crc * 2^48 fits 64 bits).
+  uint64_t crc = 0;
+  size_t i = 0;
+  for (; i + 3 <= n_words16; i += 3) {
+    const uint64_t w = uint64_t(bytes::get16(data + 2 * i, big_endian)) << 32 |
+                       uint64_t(bytes::get16(data + 2 * i + 2, big_endian)) << 16 |
+                       bytes::get16(data + 2 * i + 4, big_endian);
+    crc = ((crc << 48) + w) % 36897u;
+  }
+  for (; i < n_words16; ++i) crc = (crc * 65536u + bytes::get16(data + 2 * i, big_endian)) % 36897u;
   return static_cast<uint16_t>(crc);
 }
 

@@ -113,6 +113,12 @@ Observations read_observations(const std::string& file, const Config& cfg);
 // 6393 for a compressed value out of range, 5010 if the file cannot be made.
 void write_observations(const std::string& file, const Observations& obs, const Config& cfg);
 
+// write_observations in two steps: the file's bytes (with its checks:
+// 6352, 6393), then writing them atomically (6311 if the file cannot be
+// made), so that a threaded tool can encode off its writing thread.
+std::string parm_file_bytes(const std::string& file, const Observations& obs, const Config& cfg);
+void write_parm_bytes(const std::string& file, const std::string& bytes);
+
 // The exact bytes write_observations writes.
 std::string encode_parm_file(const Observations& obs, bool compressed, bool with_crc,
                              bool natural_order);

@@ -117,15 +117,22 @@ std::string encode_parm_file(const Observations& obs, bool compressed, bool with
   return out;
 }
 
-void write_observations(const std::string& file, const Observations& obs, const Config& cfg) {
+std::string parm_file_bytes(const std::string& file, const Observations& obs, const Config& cfg) {
   if (obs.frames() <= 0)
     raise(6352, "SaveBuffer: Cannot save empty buffer to file " + file);
   bool comp = cfg.bool_or("HPARM", "SAVECOMPRESSED", false);
   bool crc = cfg.bool_or("HPARM", "SAVEWITHCRC", true);
-  std::string bytes = encode_parm_file(obs, comp, crc, natural_write_order(cfg));
+  return encode_parm_file(obs, comp, crc, natural_write_order(cfg));
+}
+
+void write_parm_bytes(const std::string& file, const std::string& bytes) {
   AtomicFile f(file, 6311, "SaveBuffer");
   f.write(bytes);
   f.commit();
+}
+
+void write_observations(const std::string& file, const Observations& obs, const Config& cfg) {
+  write_parm_bytes(file, parm_file_bytes(file, obs, cfg));
 }
 
 }  // namespace ghtk

@@ -3,6 +3,7 @@
 // PCM in the sample_byte_format order ("01" little, "10" big-endian),
 // MIT shortpack-v0, or interleaved two-channel mu-law. HTK refuses the rest
 // (mono mu-law, multi-channel PCM, ...) and Shorten compression.
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 
@@ -63,7 +64,7 @@ std::vector<int16_t> unpack_shortpack(std::string_view data, size_t n_samples,
                                       const std::string& name) {
   ByteReader r(data, name, "DecompressShortPack");
   std::vector<int16_t> out;
-  out.reserve(n_samples);
+  out.reserve(std::min(n_samples, data.size() * 8));  // a sample takes a bit at least
   while (out.size() < n_samples) {
     const int count = *r.take(1), bits = *r.take(1);
     if (bits > 15)

@@ -8,7 +8,10 @@ namespace ghtk {
 
 std::string_view load_bytes(std::string_view bytes, size_t offset, size_t count,
                             const std::string& name) {
-  const size_t have = offset <= bytes.size() ? bytes.size() - offset : 0;
+  if (offset > bytes.size())
+    raise(6250, strf("ConsumeHeader: header of %zu bytes but File %s has %zu", offset,
+                     name.c_str(), bytes.size()));
+  const size_t have = bytes.size() - offset;
   if (have < count)
     raise(6253, strf("LoadData: File %s holds %zu data bytes, its header gives %zu", name.c_str(),
                      have, count));

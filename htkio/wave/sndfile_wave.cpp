@@ -60,8 +60,18 @@ std::optional<Waveform> decode_with_sndfile(std::string_view bytes, const WaveRe
     return std::nullopt;
   }
   sf_command(sf, SFC_SET_NORM_FLOAT, nullptr, SF_TRUE);
-  std::vector<float> interleaved(size_t(info.frames) * size_t(info.channels));
-  const sf_count_t got = sf_readf_float(sf, interleaved.data(), info.frames);
+  // Read in blocks, so that memory follows the data rather than a header's
+  // frame count.
+  std::vector<float> interleaved;
+  const sf_count_t block = 16384;
+  sf_count_t got = 0;
+  for (;;) {
+    interleaved.resize(size_t(got + block) * size_t(info.channels));
+    const sf_count_t n = sf_readf_float(sf, interleaved.data() + size_t(got) * info.channels, block);
+    if (n <= 0) break;
+    got += n;
+  }
+  interleaved.resize(size_t(got) * size_t(info.channels));
   sf_close(sf);
   if (got != info.frames) {
     error = strf("%lld of %lld frames readable", static_cast<long long>(got),

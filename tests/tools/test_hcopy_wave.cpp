@@ -64,7 +64,7 @@ TEST(WaveGolden, EveryOutputByteIdentical) {
     EXPECT_EQ(slurp(d / ("out/" + rel)), slurp(f.path().string())) << rel;
     ++compared;
   }
-  EXPECT_EQ(compared, 55);
+  EXPECT_EQ(compared, 56);
 }
 
 TEST(WaveGolden, ErrorsExitAsHtkWithItsErrorChain) {
@@ -81,7 +81,7 @@ TEST(WaveGolden, ErrorsExitAsHtkWithItsErrorChain) {
     EXPECT_FALSE(fs::exists(d / "out.mfc") || fs::exists(d / "out.wav")) << cmd;
     ++n;
   }
-  EXPECT_EQ(n, 20);
+  EXPECT_EQ(n, 22);
 }
 
 TEST(WaveGolden, ErrorsNameTheFile) {

@@ -159,6 +159,9 @@ TEST(Nist, HeaderErrors) {
   expect_error("NIST_1A\n   20\n" + rate + bytes2 + "sample_count -i 4\nend_head\n", "NIST", 6251,
                "header runs past its size");
   expect_error("NIST_1A\n   1024\nsample_count -i", "NIST", 6250, "unexpected end of file");
+  // Found by the fuzzer: no samples, but a header size beyond the file.
+  expect_error("NIST_1A\n   1024\n" + rate + bytes2 + "sample_count -i 0\nend_head\n", "NIST", 6250,
+               "header of 1024 bytes");
   // Mono A-law: HTK has no reader for it, nor (from this header) libsndfile.
   expect_error(nist(rate + "sample_n_bytes -i 1\nsample_count -i 1\nsample_coding -s4 alaw\n", "a"),
                "NIST", 6251, "unknown byte format");
