@@ -6,11 +6,11 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "htkio/coding/cepstrum.h"
+#include "htkio/coding/lpc.h"
 
 namespace ghtk {
 namespace {
-
-constexpr double kPi = 3.14159265358979;  // HTK's PI
 
 [[noreturn]] void bad(const char* what, ParmKind k) {
   raise(6322, strf("XformBase: Bad %s %s", what, kind_to_string(k).c_str()));
@@ -35,12 +35,8 @@ StaticTransform::StaticTransform(ParmKind cur, ParmKind tgt, int num_ceps, int l
 
 void StaticTransform::lifter(float* c, int n, bool undo) {
   if (lifter_ <= 0) return;
-  if (int(win_.size()) < n) {
-    win_.resize(n);
-    float a = float(kPi / lifter_), half = float(lifter_ / 2.0);
-    for (int i = 1; i <= n; ++i) win_[i - 1] = float(1.0 + half * std::sin(double(i * a)));
-  }
-  for (int i = 0; i < n; ++i) undo ? c[i] /= win_[i] : c[i] *= win_[i];
+  if (int(win_.size()) < n) win_ = lifter_window(lifter_, n);
+  apply_lifter(win_, c, n, undo);
 }
 
 void StaticTransform::lpc_to_refc(float* p, int d) {
@@ -70,13 +66,8 @@ void StaticTransform::refc_to_lpc(float* p, int d) {
 void StaticTransform::lpc_to_cep(float* p, int d) {
   const int n_c = num_ceps_;
   if (n_c > d) raise(6322, "XformLPC2LPCEPSTRA: lp cep size cannot exceed lpc vec");
-  a_.assign(p, p + d);
   b_.assign(n_c, 0.0f);
-  for (int n = 1; n <= n_c; ++n) {
-    float sum = 0.0f;
-    for (int i = 1; i < n; ++i) sum = sum + (n - i) * a_[i - 1] * b_[n - i - 1];
-    b_[n - 1] = -(a_[n - 1] + sum / n);
-  }
+  lpc_to_cepstrum(p, b_.data(), n_c);
   lifter(b_.data(), n_c, false);
   std::copy(b_.begin(), b_.end(), p);
 }
@@ -96,14 +87,12 @@ void StaticTransform::cep_to_lpc(float* p, int d) {
 void StaticTransform::fbank_to_mfcc(float* p, int d) {
   const int n_c = num_ceps_;
   if (n_c > d) raise(6322, "XformFBANK2MFCC: mfcc size cannot exceed fbank size");
-  const float norm = float(std::sqrt(2.0 / float(d)));
-  const float pi_factor = float(kPi / float(d));
-  b_.assign(n_c, 0.0f);
-  for (int j = 1; j <= n_c; ++j) {
-    float x = float(j) * pi_factor;
-    for (int k = 1; k <= d; ++k) b_[j - 1] = float(b_[j - 1] + p[k - 1] * std::cos(x * (k - 0.5)));
-    b_[j - 1] *= norm;
+  if (!dct_ || dct_chans_ != d) {
+    dct_ = std::make_shared<CepstrumDct>(d, n_c);
+    dct_chans_ = d;
   }
+  b_.assign(n_c, 0.0f);
+  dct_->apply(p, b_.data());
   lifter(b_.data(), n_c, false);
   std::copy(b_.begin(), b_.end(), p);
 }

@@ -3,11 +3,14 @@
 // LPC), MELSPEC <-> FBANK, FBANK/MELSPEC -> MFCC (DCT). Single precision
 // where HTK uses it, so values match HTK's.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "htkio/parm/parmkind.h"
 
 namespace ghtk {
+
+class CepstrumDct;
 
 class StaticTransform {
  public:
@@ -31,6 +34,8 @@ class StaticTransform {
   ParmKind cur_, tgt_;
   int num_ceps_, lifter_;
   std::vector<float> a_, b_, win_;  // scratch and the lifter window
+  std::shared_ptr<const CepstrumDct> dct_;  // HTK's DCT for dct_chans_ channels
+  int dct_chans_ = 0;
 };
 
 }  // namespace ghtk
