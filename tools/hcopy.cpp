@@ -223,7 +223,8 @@ void Copier::open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) 
       rep.printf("Source file format: %s [%s]\nTarget file format: HTK [%s]\n"
                  "Source rate: %.0f Target rate: %.0f \n",
                  fmt, kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str(),
-                 double(in.header.sample_period), double(obs.sample_period));
+                 file_wave ? in.wave_period : double(in.header.sample_period),
+                 double(obs.sample_period));
     else
       rep.printf("Appending file %s format: %s [%s]->[%s]\n", src.c_str(), fmt,
                  kind_to_string(in.file_kind).c_str(), kind_to_string(obs.kind).c_str());
