@@ -261,8 +261,10 @@ void Copier::load_labels(CopyGroup& g) const {
   for (const std::string& src : g.sources) g.labels.push_back(store_->load_for(parse_extname(src).logical));
 }
 
-// HTK's frame on a target that cannot be saved.
+// HTK's frame on a target that cannot be saved (a compressed value out of
+// range is fatal at once, without it).
 HtkError& Copier::save_error(HtkError& e, const CopyGroup& g) const {
+  if (e.code() == 6393) return e;
   const bool wave = base_kind(g.out.kind) == WAVEFORM;
   return e.wrap(1014, strf("PutTargetFile: Could not save %s file %s", wave ? "waveform" : "parm",
                            g.target.c_str()));

@@ -1,12 +1,30 @@
 #include "htkio/coding/wave_coder.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 #include "htkio/coding/energy.h"
 #include "htkio/coding/frame_window.h"
 #include "htkio/coding/lpc.h"
 
 namespace ghtk {
+namespace {
+
+// HTK's "c0" of FBANK_0 and MELSPEC_0 is no coefficient: HParm takes the
+// float after its channel vector, which in HTK's heap is the size word of
+// the filter bank's next vector (NUMCHANS + 1, an int) when NUMCHANS is odd
+// and alignment padding (0) when it is even. We write the same bits.
+float filterbank_c0_as_htk(int num_chans) {
+  if (num_chans % 2 == 0) return 0.0f;
+  const int32_t size_word = num_chans + 1;
+  float f;
+  std::memcpy(&f, &size_word, sizeof f);
+  return f;
+}
+
+}  // namespace
+
 WaveCoder::WaveCoder(const CodingOptions& opt, const CodingTarget& target, double period)
     : opt_(opt), target_(target) {
   opt.check(target, period);
@@ -94,6 +112,7 @@ int WaveCoder::analyse(float* s, float* out, float& energy) {
   int used = statics_;
   if (a == Analysis::FBank || a == Analysis::MelSpec) {
     std::copy(chans_.begin(), chans_.end(), out);
+    if (target_.zeroth) out[used++] = filterbank_c0_as_htk(opt_.num_chans);
   } else if (a == Analysis::Mfcc) {
     dct_->apply(chans_.data(), out);
     if (!lifter_.empty()) apply_lifter(lifter_, out, ceps);

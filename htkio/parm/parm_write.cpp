@@ -104,7 +104,9 @@ std::string encode_parm_file(const Observations& obs, bool compressed, bool with
         size_t i = size_t(r) * dim + j;
         float v = x[i] * A[j] - B[j];
         double h = v < 0.0 ? double(v) - 0.5 : double(v) + 0.5;
-        put_short(i, static_cast<long>(h));
+        // HTK's (int) cast: NaN and values beyond int are INT_MIN on x86.
+        const bool fits = h > -2147483649.0 && h < 2147483648.0;
+        put_short(i, fits ? static_cast<long>(h) : -2147483648L);
       }
     d = p + 12;
   } else {

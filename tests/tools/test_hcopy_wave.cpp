@@ -64,7 +64,7 @@ TEST(WaveGolden, EveryOutputByteIdentical) {
     EXPECT_EQ(slurp(d / ("out/" + rel)), slurp(f.path().string())) << rel;
     ++compared;
   }
-  EXPECT_EQ(compared, 56);
+  EXPECT_EQ(compared, 57);
 }
 
 TEST(WaveGolden, ErrorsExitAsHtkWithItsErrorChain) {

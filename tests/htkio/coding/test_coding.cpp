@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <vector>
 
 #include "htkio/base/log_math.h"
@@ -167,6 +168,20 @@ TEST(WaveCoder, FramesAndDimensions) {
   float emax = -1e9f;
   for (size_t t = 0; t < out.size() / 14; ++t) emax = std::max(emax, out[t * 14 + 13]);
   EXPECT_EQ(emax, 1.0f);
+}
+
+// HTK's FBANK_0 "c0" is the word after its channel vector (see wave_coder).
+TEST(WaveCoder, FilterbankC0AsHtkWritesIt) {
+  const std::vector<float> s = sine(800, 440.0, 8000.0);
+  for (int chans : {20, 23}) {
+    const CodingOptions o = options("TARGETRATE = 100000\nNUMCHANS = " + std::to_string(chans) + "\n");
+    WaveCoder fb(o, {Analysis::FBank, false, true}, 1250.0);
+    std::vector<float> out(size_t(fb.frames(s.size())) * fb.dim());
+    fb.code(s.data(), s.size(), out.data());
+    int32_t bits;
+    std::memcpy(&bits, &out[chans], 4);
+    EXPECT_EQ(bits, chans % 2 ? chans + 1 : 0) << chans;
+  }
 }
 
 TEST(CodingOptions, ReadsTheConfigAndRejectsWhatIsNotImplemented) {
