@@ -204,7 +204,7 @@ void Copier::open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) 
     obs = std::move(in.obs);
     obs.data = obs.data.array().round().max(-32768.0f).min(32767.0f);
   } else {
-    obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_);
+    obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_, &rep);
   }
   if (!first) {
     if (obs.sample_period != g.out.sample_period)

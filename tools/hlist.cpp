@@ -96,7 +96,7 @@ class Lister {
 
   void parms(const ParmSource& src, const Config& cfg) {
     const ParmKind tgt = target_kind(src.file_kind, cfg);
-    const Observations table = source_table(src, tgt, cfg);
+    const Observations table = source_table(src, tgt, cfg, &out_);
     set_width(8);
     const long n = table.frames();
     const int vec_size = table.dim() - (null_energy_column(tgt, table.dim()) >= 0 ? 1 : 0);

@@ -45,7 +45,8 @@ CodingOptions CodingOptions::from_config(const Config& cfg) {
   return o;
 }
 
-void CodingOptions::check(const CodingTarget& t, double src) const {
+std::vector<std::string> CodingOptions::check(const CodingTarget& t, double src) const {
+  std::vector<std::string> warnings;
   auto unlikely = [](const std::string& what) { raise(6371, "ValidCodeParms: " + what); };
   if (src <= 0.0 || src > 10000000.0) unlikely(strf("src frame rate %f unlikely", src));
   if (target_rate <= src || target_rate > 10000000.0)
@@ -66,6 +67,7 @@ void CodingOptions::check(const CodingTarget& t, double src) const {
     if (t.analysis == Analysis::Plp) {
       order = lpc_order;
       if (order < 2 || order > 1000) unlikely(strf("unlikely lpc order %d", lpc_order));
+      if (!use_power) warnings.push_back("ValidCodeParms: Using linear spectrum with PLP");
       if (compress_fact >= 1.0 || compress_fact <= 0.0)
         unlikely(strf("Compression factor (%f) should have a value between 0 and 1",
                       compress_fact));
@@ -81,6 +83,7 @@ void CodingOptions::check(const CodingTarget& t, double src) const {
                            warp_lower_cutoff > warp_upper_cutoff))
     unlikely(strf("invalid warping cut-off frequencies %f %f", warp_lower_cutoff,
                   warp_upper_cutoff));
+  return warnings;
 }
 
 }  // namespace ghtk

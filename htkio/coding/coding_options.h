@@ -1,6 +1,9 @@
 // The HPARM configuration of speech coding (HTK's IOConfig coding fields)
 // and HTK's checks of it (ValidCodeParms).
 #pragma once
+#include <string>
+#include <vector>
+
 #include "htkio/base/config.h"
 
 namespace ghtk {
@@ -51,8 +54,9 @@ struct CodingOptions {
   // HTK's ValidCodeParms for coding a source of sample_period (100 ns) into
   // `target`: HtkError 6371 for an unlikely value (rates, window, order,
   // channels, band edges, NUMCEPS above NUMCHANS or LPCORDER, lifter, warp
-  // factor and cut-offs), 6321 for c0 with an LPC analysis.
-  void check(const CodingTarget& target, double sample_period) const;
+  // factor and cut-offs), 6321 for c0 with an LPC analysis. Returns HTK's
+  // warnings (number 6371): PLP on a magnitude (not power) spectrum.
+  std::vector<std::string> check(const CodingTarget& target, double sample_period) const;
 };
 
 }  // namespace ghtk

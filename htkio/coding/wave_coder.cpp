@@ -27,7 +27,7 @@ float filterbank_c0_as_htk(int num_chans) {
 
 WaveCoder::WaveCoder(const CodingOptions& opt, const CodingTarget& target, double period)
     : opt_(opt), target_(target) {
-  opt.check(target, period);
+  warnings_ = opt.check(target, period);
   frame_size_ = int(opt.window_size / period);
   frame_step_ = int(opt.target_rate / period);
   const Analysis a = target.analysis;

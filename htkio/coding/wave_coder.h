@@ -28,6 +28,8 @@ class WaveCoder {
   int frame_size() const { return frame_size_; }  // samples per window
   int frame_step() const { return frame_step_; }  // samples per frame period
   int dim() const { return dim_; }                // values per frame
+  // HTK's warnings about the configuration (CodingOptions::check).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   // HTK's frame count for n samples: windows that fit whole.
   long frames(size_t n_samples) const;
   // Codes samples[0..n) into frames(n) rows of dim() floats at out.
@@ -38,6 +40,7 @@ class WaveCoder {
 
   CodingOptions opt_;
   CodingTarget target_;
+  std::vector<std::string> warnings_;
   int frame_size_ = 0, frame_step_ = 0, statics_ = 0, dim_ = 0;
   std::vector<float> hamming_, lifter_;
   std::unique_ptr<MelFilterbank> fbank_;

@@ -224,14 +224,16 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   return src;
 }
 
-Observations source_table(const ParmSource& src, ParmKind tgt, const Config& cfg) {
+Observations source_table(const ParmSource& src, ParmKind tgt, const Config& cfg,
+                          Reporter* rep) {
   if (base_kind(src.obs.kind) != WAVEFORM || base_kind(tgt) == WAVEFORM)
     return convert_table(src.obs, tgt, cfg, src.name);
-  return convert_table(code_waveform(src, tgt, cfg), tgt, cfg, src.name);
+  return convert_table(code_waveform(src, tgt, cfg, rep), tgt, cfg, src.name);
 }
 
-Observations source_observations(const ParmSource& src, ParmKind tgt, const Config& cfg) {
-  return without_null_energy(source_table(src, tgt, cfg));
+Observations source_observations(const ParmSource& src, ParmKind tgt, const Config& cfg,
+                                 Reporter* rep) {
+  return without_null_energy(source_table(src, tgt, cfg, rep));
 }
 
 Observations read_observations(const std::string& file, const Config& cfg) {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "htkio/base/config.h"
+#include "htkio/base/report.h"
 #include "htkio/parm/parmkind.h"
 
 namespace ghtk {
@@ -98,9 +99,12 @@ int null_energy_column(ParmKind kind, int table_dim);
 
 // The table HParm holds for a source as read, in kind `target`: a waveform
 // source coded first (code_waveform, unless the target is WAVEFORM), then
-// convert_table. source_observations drops the _N energy as well.
-Observations source_table(const ParmSource& src, ParmKind target, const Config& cfg);
-Observations source_observations(const ParmSource& src, ParmKind target, const Config& cfg);
+// convert_table. source_observations drops the _N energy as well. HTK's
+// coding warnings go to rep when given.
+Observations source_table(const ParmSource& src, ParmKind target, const Config& cfg,
+                          Reporter* rep = nullptr);
+Observations source_observations(const ParmSource& src, ParmKind target, const Config& cfg,
+                                 Reporter* rep = nullptr);
 
 // Reads a parameter file as HParm does for a tool: read_parm_source then
 // conversion to target_kind() (waveforms coded on the fly). Also accepts

@@ -86,13 +86,16 @@ HtkError& add_buffer_frames(HtkError& e) {
   return e.wrap(6316, "OpenBuffer: OpenAsChannel failed");
 }
 
-Observations code_waveform(const ParmSource& src, ParmKind target, const Config& cfg) {
+Observations code_waveform(const ParmSource& src, ParmKind target, const Config& cfg,
+                           Reporter* rep) {
   CodingTarget t;
   t.analysis = analysis_of(target);
   t.energy = has(target, HASENERGY);
   t.zeroth = has(target, HASZEROC);
   const CodingOptions opt = CodingOptions::from_config(cfg);
   WaveCoder coder(opt, t, src.wave_period);
+  if (rep)
+    for (const std::string& w : coder.warnings()) rep->warning(6371, w);
   const float* samples = src.obs.data.data();
   const size_t n = static_cast<size_t>(src.obs.frames());
   Observations out;

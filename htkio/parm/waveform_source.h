@@ -9,6 +9,7 @@
 
 #include "htkio/base/config.h"
 #include "htkio/base/error.h"
+#include "htkio/base/report.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/parm.h"
 
@@ -34,6 +35,8 @@ HtkError& add_buffer_frames(HtkError& e);
 // (HParm's ConvertFrame over the file, then ENORMALISE). The frames have
 // kind base|_0|_E and the TARGETRATE period. Errors: 6320 a target that is
 // no parameter kind, 6321 a kind HTK cannot code, CodingOptions' 6371.
-Observations code_waveform(const ParmSource& src, ParmKind target, const Config& cfg);
+// HTK's warnings about the configuration go to rep when given.
+Observations code_waveform(const ParmSource& src, ParmKind target, const Config& cfg,
+                           Reporter* rep = nullptr);
 
 }  // namespace ghtk

@@ -93,6 +93,18 @@ TEST(WaveGolden, ErrorsNameTheFile) {
   EXPECT_NE(s.err.find("in/speech8k.sph is not in RIFF format"), std::string::npos) << s.err;
 }
 
+TEST(WaveGolden, PlpOnMagnitudesWarnsAsHtkDoesForEachFile) {
+  TempDir d;
+  make_workdir(d);
+  spit(d / "plp.cfg", "SOURCEFORMAT = WAV\nTARGETKIND = PLP\nTARGETRATE = 100000\n");
+  const RunResult r = run(tool("HCopy") + " -C plp.cfg in/speech8k.wav a.plp in/speech16k.wav b.plp",
+                          d.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string warning =
+      " WARNING [-6371]  ValidCodeParms: Using linear spectrum with PLP in HCopy\n";
+  EXPECT_EQ(r.out, warning + warning);
+}
+
 // HTKDemo's own data: HTK 3.4.1 codes tidata/tr7.adc with toolconfs/
 // hcopy.conf into data/train/tr7.mfc, byte for byte, and so do we. With
 // GHTK_HTKDEMO naming an HTKDemo folder, all ten of its files are checked.

@@ -222,5 +222,11 @@ TEST(CodingOptions, HtkChecks) {
                      "unlikely num cep coef 12");
   expect_check_error("COMPRESSFACT = 1.0\n", {Analysis::Plp, false, false}, 6371,
                      "Compression factor");
-  options("TARGETRATE = 100000\n").check(mfcc, 625.0);  // the defaults pass
+  EXPECT_TRUE(options("TARGETRATE = 100000\n").check(mfcc, 625.0).empty());  // the defaults pass
+  // PLP on magnitudes: HTK's warning, not an error.
+  const std::vector<std::string> w =
+      options("TARGETRATE = 100000\n").check({Analysis::Plp, false, false}, 625.0);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "ValidCodeParms: Using linear spectrum with PLP");
+  EXPECT_TRUE(options("TARGETRATE = 100000\nUSEPOWER = T\n").check({Analysis::Plp, false, false}, 625.0).empty());
 }
