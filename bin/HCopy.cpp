@@ -65,7 +65,10 @@ int main(int argc, char** argv) {
       " by , ; tab or spaces) into a USER file. CSVCOLUMNS picks 0-based columns:\n"
       " \"0-15 16-31 max(16-31)\" = 33 features (max() = largest of those columns);\n"
       " unset = all. CSVHEADER = T/F skips/keeps line 1 (default: skipped when not\n"
-      " numeric). SOURCERATE = sample period in 100ns (default 100000 = 100 Hz).\n";
+      " numeric). SOURCERATE = sample period in 100ns (default 100000 = 100 Hz).\n"
+      " Waveforms: SOURCEFORMAT = WAV, NIST, TIMIT, NOHEAD, ALIEN (HEADERSIZE), FLAC, AIFF,\n"
+      " OGG or SNDFILE, coded to TARGETKIND (e.g. MFCC_0_D_A) with TARGETRATE, WINDOWSIZE,\n"
+      " NUMCHANS, NUMCEPS, PREEMCOEF, ... as HTK; -j N codes N file groups at a time.\n";
   return run_tool(argc, argv, spec, [](Args& a, Reporter& rep) {
     CopyOptions opt;
     int threads = 1;
