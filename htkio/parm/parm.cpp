@@ -3,11 +3,13 @@
 
 #include <cstdio>
 
-#include "htkio/base/byte_order.h"
-#include "htkio/base/error.h"
-#include "htkio/base/strings.h"
 #include "htkio/parm/csv_import.h"
+#include "htkio/base/error.h"
 #include "htkio/parm/extname.h"
+#include "htkio/parm/waveform_source.h"
+#include "htkio/wave/waveform.h"
+#include "htkio/base/byte_order.h"
+#include "htkio/base/strings.h"
 
 namespace ghtk {
 namespace {
@@ -65,9 +67,17 @@ bool natural_read_order(const Config& cfg) { return order_flag(cfg, "NATURALREAD
 bool natural_write_order(const Config& cfg) { return order_flag(cfg, "NATURALWRITEORDER"); }
 
 uint16_t parm_crc(const unsigned char* data, size_t n_words16, bool big_endian) {
-  uint32_t crc = 0;
-  for (size_t i = 0; i < n_words16; ++i)
-    crc = (crc * 65536u + bytes::get16(data + 2 * i, big_endian)) % 36897u;
+  // HTK's crc = (crc * 65536 + word) % 36897, word by word; three words at a
+  // time give the same remainder (crc < 2^16, so crc * 2^48 fits 64 bits).
+  uint64_t crc = 0;
+  size_t i = 0;
+  for (; i + 3 <= n_words16; i += 3) {
+    const uint64_t w = uint64_t(bytes::get16(data + 2 * i, big_endian)) << 32 |
+                       uint64_t(bytes::get16(data + 2 * i + 2, big_endian)) << 16 |
+                       bytes::get16(data + 2 * i + 4, big_endian);
+    crc = ((crc << 48) + w) % 36897u;
+  }
+  for (; i < n_words16; ++i) crc = (crc * 65536u + bytes::get16(data + 2 * i, big_endian)) % 36897u;
   return static_cast<uint16_t>(crc);
 }
 
@@ -108,6 +118,7 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   ExtName x = parse_extname(file);
   std::string format = to_upper(cfg.string_or("HPARM", "SOURCEFORMAT", "HTK"));
   if (format == "CSV") return import_csv(x, cfg);
+  if (is_waveform_format(format)) return read_waveform_source(x, format, cfg);
   if (format != "HTK")
     raise(6270, "OpenParmChannel: Cannot read parameterised " + format + " data in " + x.logical);
 
@@ -125,6 +136,7 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   src.file_kind = h.kind;
   const ParmKind fk = h.kind;
   const bool is_wave = base_kind(fk) == WAVEFORM;
+  if (is_wave) src.wave_period = h.sample_period;
 
   if (auto sk = cfg.get_string("HPARM", "SOURCEKIND")) {
     ParmKind want = kind_from_string(*sk);
@@ -212,11 +224,23 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
   return src;
 }
 
+Observations source_table(const ParmSource& src, ParmKind tgt, const Config& cfg,
+                          Reporter* rep) {
+  if (base_kind(src.obs.kind) != WAVEFORM || base_kind(tgt) == WAVEFORM)
+    return convert_table(src.obs, tgt, cfg, src.name);
+  return convert_table(code_waveform(src, tgt, cfg, rep), tgt, cfg, src.name);
+}
+
+Observations source_observations(const ParmSource& src, ParmKind tgt, const Config& cfg,
+                                 Reporter* rep) {
+  return without_null_energy(source_table(src, tgt, cfg, rep));
+}
+
 Observations read_observations(const std::string& file, const Config& cfg) {
   ParmSource src = read_parm_source(file, cfg);
   ParmKind tgt = target_kind(src.file_kind, cfg);
   if (tgt == src.obs.kind) return std::move(src.obs);  // nothing to convert: no copy
-  return convert_observations(src.obs, tgt, cfg, src.name);
+  return source_observations(src, tgt, cfg);
 }
 
 }  // namespace ghtk

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "htkio/base/config.h"
+#include "htkio/base/report.h"
 #include "htkio/parm/parmkind.h"
 
 namespace ghtk {
@@ -41,6 +42,10 @@ struct ParmSource {
   std::string name;       // logical name (extended names: the part before '=')
   ParmHeader header;      // as in the file
   ParmKind file_kind = 0; // header kind (with _C/_K)
+  std::string format = "HTK";  // file format (SOURCEFORMAT), as HList -h shows it
+  // A waveform's sample period as HTK holds it (100 ns; fractional for
+  // rates such as 22.05 kHz); header.sample_period is it truncated.
+  double wave_period = 0.0;
   int dim = 0;            // components per frame (HTK's srcUsed)
   // The frames (after any [s,e] segment), kind = file kind without _C/_K
   // (IREFC becomes LPREFC, as HTK stores it internally). WAVEFORM data is
@@ -56,7 +61,8 @@ bool natural_write_order(const Config& cfg);
 // SOURCEKIND, the file size against the header, and the CRC of _K files.
 // Errors (HtkError, naming the file): 6310 cannot open, 6313 bad or truncated
 // header / size mismatch / bad segment, 6320 kind differs from SOURCEKIND,
-// 6350 CRC error, 6270 unsupported SOURCEFORMAT.
+// 6350 CRC error, 6270 unsupported SOURCEFORMAT. A waveform SOURCEFORMAT
+// (WAV, NIST, ...) is read by read_waveform_source (waveform_source.h).
 ParmSource read_parm_source(const std::string& file, const Config& cfg);
 
 // Only the header of `file` (HTK's ReadHTKHeader, as the tools' IsWave
@@ -86,12 +92,23 @@ Observations convert_observations(const Observations& src, ParmKind target, cons
 // rows into streams.
 Observations convert_table(const Observations& src, ParmKind target, const Config& cfg,
                            const std::string& name);
+// A table without the column _N suppresses: the observations.
+Observations without_null_energy(Observations table);
 // Column of a table row that _N suppresses (-1 if none).
 int null_energy_column(ParmKind kind, int table_dim);
 
+// The table HParm holds for a source as read, in kind `target`: a waveform
+// source coded first (code_waveform, unless the target is WAVEFORM), then
+// convert_table. source_observations drops the _N energy as well. HTK's
+// coding warnings go to rep when given.
+Observations source_table(const ParmSource& src, ParmKind target, const Config& cfg,
+                          Reporter* rep = nullptr);
+Observations source_observations(const ParmSource& src, ParmKind target, const Config& cfg,
+                                 Reporter* rep = nullptr);
+
 // Reads a parameter file as HParm does for a tool: read_parm_source then
-// conversion to target_kind(). Also accepts SOURCEFORMAT = CSV (see
-// csv_import.h).
+// conversion to target_kind() (waveforms coded on the fly). Also accepts
+// SOURCEFORMAT = CSV (see csv_import.h).
 Observations read_observations(const std::string& file, const Config& cfg);
 
 // Writes as HCopy does: SAVECOMPRESSED, SAVEWITHCRC (default T),
@@ -99,6 +116,12 @@ Observations read_observations(const std::string& file, const Config& cfg);
 // as HTK drops it). Written atomically. Throws 6352 for an empty buffer,
 // 6393 for a compressed value out of range, 5010 if the file cannot be made.
 void write_observations(const std::string& file, const Observations& obs, const Config& cfg);
+
+// write_observations in two steps: the file's bytes (with its checks:
+// 6352, 6393), then writing them atomically (6311 if the file cannot be
+// made), so that a threaded tool can encode off its writing thread.
+std::string parm_file_bytes(const std::string& file, const Observations& obs, const Config& cfg);
+void write_parm_bytes(const std::string& file, const std::string& bytes);
 
 // The exact bytes write_observations writes.
 std::string encode_parm_file(const Observations& obs, bool compressed, bool with_crc,
