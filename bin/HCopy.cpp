@@ -4,9 +4,9 @@
 
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
+#include "htkio/base/strings.h"
 #include "htkio/wave/waveform.h"
 #include "tools/hcopy.h"
-#include "htkio/base/strings.h"
 
 using namespace ghtk;
 

@@ -2,9 +2,9 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/ordered_parallel.h"
+#include "htkio/base/strings.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/waveform_source.h"
-#include "htkio/base/strings.h"
 
 namespace ghtk {
 namespace {

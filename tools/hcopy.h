@@ -8,9 +8,9 @@
 
 #include "htkio/base/config.h"
 #include "htkio/base/error.h"
+#include "htkio/base/report.h"
 #include "htkio/labels/label.h"
 #include "htkio/parm/parm.h"
-#include "htkio/base/report.h"
 
 namespace ghtk {
 

@@ -3,11 +3,11 @@
 #include <vector>
 
 #include "htkio/base/error.h"
+#include "htkio/base/strings.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
 #include "htkio/parm/waveform_source.h"
-#include "htkio/base/strings.h"
 
 namespace ghtk {
 namespace {

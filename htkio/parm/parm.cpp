@@ -3,13 +3,13 @@
 
 #include <cstdio>
 
-#include "htkio/parm/csv_import.h"
+#include "htkio/base/byte_order.h"
 #include "htkio/base/error.h"
+#include "htkio/base/strings.h"
+#include "htkio/parm/csv_import.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/waveform_source.h"
 #include "htkio/wave/waveform.h"
-#include "htkio/base/byte_order.h"
-#include "htkio/base/strings.h"
 
 namespace ghtk {
 namespace {

@@ -2,8 +2,8 @@
 // exact samples), libsndfile for the formats and encodings HTK refuses.
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
-#include "htkio/wave/waveform.h"
 #include "htkio/wave/wave_formats.h"
+#include "htkio/wave/waveform.h"
 
 namespace ghtk {
 namespace {
