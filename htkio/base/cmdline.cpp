@@ -211,33 +211,48 @@ std::vector<std::string> read_script_file(const std::string& path) {
 Args parse_args(const ToolSpec& spec, const std::vector<std::string>& argv) {
   Args a;
   a.spec_ = &spec;
-  if (const char* env = std::getenv("HCONFIG")) a.config_.load_file(env);
-  // HShell's first pass: -A -C -D -S -V wherever they stand.
+  // HShell's InitShell: -A -C -D -S -V wherever they stand, the config
+  // files and the script files; the rest of the words are the tool's.
   std::vector<Word> words;
   std::vector<std::string> scripts;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& w = argv[i];
-    if (w == "-A") {
-      a.echo_ = true;
-    } else if (w == "-C") {
-      if (++i >= argv.size()) raise(5020, "InitShell: Config file name expected");
-      try {
-        a.config_.load_file(argv[i]);
-      } catch (HtkError& e) {
-        e.wrap(5020, "InitShell: ReadConfigFile failed on file " + argv[i]);
-        throw;
+  auto init_shell = [&]() {
+    if (const char* env = std::getenv("HCONFIG")) a.config_.load_file(env);
+    for (size_t i = 0; i < argv.size(); ++i) {
+      const std::string& w = argv[i];
+      if (w == "-A") {
+        a.echo_ = true;
+      } else if (w == "-C") {
+        if (++i >= argv.size()) raise(5020, "InitShell: Config file name expected");
+        try {
+          a.config_.load_file(argv[i]);
+        } catch (HtkError& e) {
+          e.wrap(5020, "InitShell: ReadConfigFile failed on file " + argv[i]);
+          throw;
+        }
+      } else if (w == "-S") {
+        if (++i >= argv.size()) raise(5020, "InitShell: Script file name expected");
+        if (!file_exists(argv[i]))
+          throw HtkError(5010, "SetScriptFile: Cannot open script file " + argv[i])
+              .wrap(5020, "InitShell: SetScriptFile failed on file " + argv[i]);
+        scripts.push_back(argv[i]);
+      } else if (w == "-V") {
+        a.version_ = true;
+      } else if (w == "-D") {
+        a.show_config_ = true;
+      } else {
+        words.push_back({w, false});
       }
-    } else if (w == "-S") {
-      if (++i >= argv.size()) raise(5020, "InitShell: Script file name expected");
-      scripts.push_back(argv[i]);
-    } else if (w == "-V") {
-      a.version_ = true;
-    } else if (w == "-D") {
-      a.show_config_ = true;
-    } else {
-      words.push_back({w, false});
     }
+  };
+  try {
+    init_shell();
+  } catch (HtkError& e) {
+    // Each HTK tool reports its InitShell failure with its own number
+    // (HList 1100, HVite 3200, ...: the unknown-switch code less 19).
+    e.wrap(spec.unknown_switch_code - 19, spec.name + ": InitShell failed");
+    throw;
   }
+  // HTK reads script words as it needs them, after InitShell.
   for (const auto& s : scripts)
     for (auto& w : read_script_file(s)) words.push_back({w, false});
 
@@ -309,7 +324,10 @@ std::string usage_text(const ToolSpec& spec) {
 int run_tool(int argc, char** argv, const ToolSpec& spec,
              const std::function<int(Args&, Reporter&)>& body) {
   std::vector<std::string> words(argv + 1, argv + argc);
-  Reporter rep(spec.name, stdout);
+  // HTK names the program as it was invoked (argv[0]) in warnings and in
+  // "Terminating program".
+  const std::string program = argc > 0 ? argv[0] : spec.name;
+  Reporter rep(program, stdout);
   try {
     if (words.empty()) {
       std::fputs(usage_text(spec).c_str(), stdout);
@@ -338,17 +356,17 @@ int run_tool(int argc, char** argv, const ToolSpec& spec,
     return rc;
   } catch (const HtkError& e) {
     std::fflush(stdout);
-    std::fputs(format_fatal(e, spec.name).c_str(), stderr);
+    std::fputs(format_fatal(e, program).c_str(), stderr);
     return exit_status(e.code());
   } catch (const std::bad_alloc&) {
     std::fflush(stdout);
     std::fprintf(stderr, "  ERROR [+5000]  %s: out of memory\n FATAL ERROR - Terminating program %s\n",
-                 spec.name.c_str(), spec.name.c_str());
+                 spec.name.c_str(), program.c_str());
     return exit_status(5000);
   } catch (const std::exception& e) {
     std::fflush(stdout);
     std::fprintf(stderr, "  ERROR [+5000]  %s: %s\n FATAL ERROR - Terminating program %s\n",
-                 spec.name.c_str(), e.what(), spec.name.c_str());
+                 spec.name.c_str(), e.what(), program.c_str());
     return exit_status(5000);
   }
 }

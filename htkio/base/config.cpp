@@ -79,10 +79,21 @@ struct Cursor {
 
 }  // namespace
 
-void Config::load_file(const std::string& path) {
-  std::string text = read_file(path, 5010, "ReadConfigFile");
-  load(text, path, 0);
+namespace {
+
+// A config file's text, with HTK's two frames when it cannot be opened.
+std::string read_config_file(const std::string& path) {
+  try {
+    return read_file(path, 5010, "InitSource");
+  } catch (HtkError&) {
+    throw HtkError(5010, "InitSource: Cannot open source file " + path)
+        .wrap(5010, "ReadConfigFile: Can't open file " + path);
+  }
 }
+
+}  // namespace
+
+void Config::load_file(const std::string& path) { load(read_config_file(path), path, 0); }
 
 void Config::load_text(const std::string& text, const std::string& origin) {
   load(text, origin, 0);
@@ -108,7 +119,7 @@ void Config::load(const std::string& text, const std::string& origin, int depth)
         if (inc) {
           std::string path = *inc;
           if (dir_of(path).empty()) path = dir_of(origin) + path;
-          std::string inc_text = read_file(path, 5010, "ReadConfigFile");
+          std::string inc_text = read_config_file(path);
           load(inc_text, path, depth + 1);
         }
       }

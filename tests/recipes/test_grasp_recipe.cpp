@@ -10,7 +10,7 @@
 using namespace ghtk;
 
 namespace {
-std::string tools_dir() { return std::filesystem::path(test::tool("HVite")).parent_path().string(); }
+std::string tools_dir() { return test::tool_dir(); }
 std::string recipe() { return test::source("recipes/grasp/run.sh"); }
 double word_accuracy(const std::string& file) {
   return grasp::parse_word_results(test::slurp(file), file).accuracy;

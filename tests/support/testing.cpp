@@ -12,7 +12,8 @@
 namespace ghtk::test {
 
 std::string golden(const std::string& rel) { return std::string(GOLDEN_DIR) + "/" + rel; }
-std::string tool(const std::string& name) { return std::string(TOOL_DIR) + "/" + name; }
+std::string tool(const std::string& name) { return name; }
+std::string tool_dir() { return TOOL_DIR; }
 std::string source(const std::string& rel) { return std::string(SOURCE_DIR) + "/" + rel; }
 
 std::string slurp(const std::string& path) {
@@ -31,8 +32,9 @@ void spit(const std::string& path, const std::string& data) {
 RunResult run(const std::string& command, const std::string& cwd) {
   TempDir capture;
   std::string out = capture / "out", err = capture / "err";
-  std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "( " + command + " ) >'" +
-                    out + "' 2>'" + err + "' </dev/null";
+  std::string cmd = "PATH='" + tool_dir() + "':\"$PATH\"; " +
+                    (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "( " + command + " ) >'" + out +
+                    "' 2>'" + err + "' </dev/null";
   int st = std::system(cmd.c_str());
   RunResult r;
   if (WIFEXITED(st)) r.status = WEXITSTATUS(st);

@@ -12,8 +12,12 @@ namespace ghtk::test {
 
 // tests/golden/grasp/<rel>: HTK 3.4.1's outputs on the small grasp corpus
 std::string golden(const std::string& rel);
-// build/bin/<tool>
+// The tool as a command: its bare name. run() puts the build's tool
+// directory first on PATH, so the tools are called as HTK recipes call
+// them, and name themselves (argv[0]) in their messages as HTK's do.
 std::string tool(const std::string& name);
+// build/bin
+std::string tool_dir();
 // SOURCE_DIR/<rel>
 std::string source(const std::string& rel);
 

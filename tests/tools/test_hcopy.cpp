@@ -191,8 +191,7 @@ TEST(HCopy, LabelsFollowSegmentsAndConcatenation) {
 }
 
 TEST(HCopy, DemoRecipeRuns) {
-  std::string bin = tool("HCopy");
-  bin.resize(bin.rfind('/'));
+  const std::string bin = ghtk::test::tool_dir();
   for (const char* golden_dir : {"", "GHTK_GOLDEN=/nonexistent "}) {
     auto r = run(std::string(golden_dir) + "GHTK_BIN=" + bin + " " +
                  ghtk::test::source("recipes/demo.sh"));

@@ -12,14 +12,12 @@ using namespace ghtk;
 using namespace ghtk::test;
 
 TEST(HLEdTool, OutputsMatchHtk) {
-  std::string dir = dir_of(tool("HLEd"));
   for (const HtkCase& c : htk_cases()) {
     TempDir d;
     for (const auto& [name, text] : c.files) spit(d / name, text);
     spit(d / "s.led", c.script);
     std::filesystem::create_directory(d / "out");
-    auto r = run("PATH='" + dir + "':\"$PATH\" HLEd " + std::string(c.args) + " s.led " + c.labels,
-                 d.path());
+    auto r = run(tool("HLEd") + " " + std::string(c.args) + " s.led " + c.labels, d.path());
     EXPECT_EQ(r.status, 0) << c.name << ": " << r.err;
     EXPECT_EQ(r.out, c.stdout_text) << c.name;
     for (const auto& [name, text] : c.expected) EXPECT_EQ(slurp(d / name), text) << c.name << " " << name;

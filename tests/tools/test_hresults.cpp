@@ -29,8 +29,7 @@ std::string mask_date(const std::string& s) {
 // Runs our HResults as "HResults args" (so -A echoes the same command
 // line as HTK's logs) in cwd; returns stdout.
 test::RunResult hresults(const std::string& args, const std::string& cwd) {
-  std::string dir = dir_of(tool("HResults"));
-  return run("PATH='" + dir + "':\"$PATH\" HResults " + args, cwd);
+  return run(tool("HResults") + " " + args, cwd);
 }
 
 void expect_like_htk(const std::string& args, const std::string& cwd, const std::string& htk) {

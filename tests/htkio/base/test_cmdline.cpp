@@ -59,8 +59,9 @@ TEST(Cmdline, Errors) {
   EXPECT_EQ(code_of({"-q", "f"}), 1119);      // unknown switch, the tool's code
   EXPECT_EQ(code_of({"-e"}), 5020);           // argument missing
   EXPECT_EQ(code_of({"-e", "x", "f"}), 5021); // wrong type
-  EXPECT_EQ(code_of({"-C", "/no/such/cfg", "f"}), 5020);  // wraps ReadConfigFile 5010
-  EXPECT_EQ(code_of({"-S", "/no/such/scp"}), 5010);
+  // InitShell's failures end in the tool's own frame, as HTK's: 1119 - 19.
+  EXPECT_EQ(code_of({"-C", "/no/such/cfg", "f"}), 1100);
+  EXPECT_EQ(code_of({"-S", "/no/such/scp"}), 1100);
 }
 
 TEST(Cmdline, ScriptWordsFollowCommandLine) {
@@ -93,7 +94,19 @@ TEST(Cmdline, ExitStatusIsHtksErrorNumberModulo256) {
   EXPECT_EQ(exit_status(5020), 5020 % 256);
   EXPECT_EQ(exit_status(3219), 147);
   EXPECT_EQ(exit_status(7680), 1);  // 30 * 256: HTK would report success
+  // HTK 3.4.1's chain and exit status for a missing config file.
   test::RunResult r = test::run(test::tool("HList") + " -C nosuch.cfg x.usr");
-  EXPECT_NE(r.err.find("ERROR [+5020]"), std::string::npos) << r.err;
-  EXPECT_EQ(r.status, 5020 % 256);
+  EXPECT_EQ(r.err,
+            "  ERROR [+5010]  InitSource: Cannot open source file nosuch.cfg\n"
+            "  ERROR [+5010]  ReadConfigFile: Can't open file nosuch.cfg\n"
+            "  ERROR [+5020]  InitShell: ReadConfigFile failed on file nosuch.cfg\n"
+            "  ERROR [+1100]  HList: InitShell failed\n"
+            " FATAL ERROR - Terminating program HList\n");
+  EXPECT_EQ(r.status, 76);
+  r = test::run(test::tool("HVite") + " -S nosuch.scp d l");
+  EXPECT_NE(r.err.find("  ERROR [+5020]  InitShell: SetScriptFile failed on file nosuch.scp\n"
+                       "  ERROR [+3200]  HVite: InitShell failed\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.status, 3200 % 256);
 }
