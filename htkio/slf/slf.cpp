@@ -122,6 +122,8 @@ class FieldReader {
     double d = 0;
     int kind = quoted ? 0 : number_kind(v, d);
     if (kind != 1) fail(8250, strf("%c field expects integer value (%s)", field, v.c_str()));
+    if (d < INT32_MIN || d > INT32_MAX)
+      fail(8250, strf("%c field value out of range (%s)", field, v.c_str()));
     return static_cast<long>(d);
   }
 
@@ -139,6 +141,8 @@ class FieldReader {
       fail(8250, strf("%c field expects numeric value (%s)", field, v.c_str()));
     return d;
   }
+
+  size_t bytes_left() const { return text_.size() - pos_; }
 
   // Skips the value of a field we do not use.
   void skip(char del) {
@@ -232,6 +236,14 @@ class LevelReader {
     if (k == FieldReader::kEnd) in_.fail(8250, "Premature end of lattice file before header");
     if (lat_.base < 0) in_.fail(8251, "Illegal log base in lattice");
     if (nn_ < 0 || na_ < 0) in_.fail(8250, "Negative node or link count");
+    // Counts are checked against what the rest of the file can hold before
+    // anything is allocated for them: an arc is a line of at least
+    // "J=0 S=0 E=0" (or 18 bytes in binary), and a lattice with one start
+    // and one end has no more nodes than arcs + 1.
+    const size_t left = in_.bytes_left();
+    if (static_cast<size_t>(na_) > left / 8 + 1 || static_cast<size_t>(nn_) > static_cast<size_t>(na_) + 1 + left)
+      in_.fail(8250, strf("N=%ld nodes and L=%ld arcs cannot be held in the %zu bytes left", nn_,
+                          na_, left));
     lat_.nodes.assign(nn_, SlfNode());
     lat_.links.assign(na_, SlfLink());
     node_seen_.assign(nn_, false);

@@ -1,5 +1,6 @@
 #include "lattice/wordnet/matrix_bigram.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "htkio/base/error.h"
@@ -11,8 +12,13 @@ namespace ghtk {
 namespace {
 
 // One row's probabilities ("p" or "p*count" items); error names the line.
-std::vector<float> parse_row(const std::string& line, size_t pos, const std::string& where) {
+// A row longer than max_items (more columns than the file has rows) is
+// reported by its length alone: it is wrong, whatever it holds, and its
+// repeats are not expanded ("p*2147483648" once took 8 GB).
+std::vector<float> parse_row(const std::string& line, size_t pos, const std::string& where,
+                             size_t max_items, bool* too_long) {
   std::vector<float> row;
+  *too_long = false;
   while (auto tok = parse_string(line, pos)) {
     size_t star = tok->find('*');
     auto x = parse_double(tok->substr(0, star));
@@ -23,6 +29,10 @@ std::vector<float> parse_row(const std::string& line, size_t pos, const std::str
       count = *c;
     }
     if (!x) raise(8150, "ReadMatBigram: Float expected (" + *tok + ") at " + where);
+    if (static_cast<size_t>(count) > max_items - row.size()) {
+      *too_long = true;
+      return row;
+    }
     row.insert(row.end(), count, static_cast<float>(*x));
   }
   return row;
@@ -34,6 +44,7 @@ MatrixBigram parse_matrix_bigram(const std::string& text, const std::string& ori
   MatrixBigram bg;
   size_t b = 0;
   int line_no = 0;
+  const size_t max_items = static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
   while (b < text.size()) {
     size_t e = text.find('\n', b);
     if (e == std::string::npos) e = text.size();
@@ -45,8 +56,13 @@ MatrixBigram parse_matrix_bigram(const std::string& text, const std::string& ori
     if (!word) continue;
     if (line == "\\data\\") raise(3030, "HBuild: File specified is not a matrix bigram: " + origin);
     const std::string where = strf("line %d of %s", line_no, origin.c_str());
-    std::vector<float> row = parse_row(line, pos, where);
+    bool too_long = false;
+    std::vector<float> row = parse_row(line, pos, where, max_items, &too_long);
     const int p = static_cast<int>(bg.words.size()) + 1;
+    if (too_long) {
+      if (bg.words.empty()) raise(8150, "ReadMatBigram: More columns than rows in bigram " + origin);
+      raise(8150, strf("ReadMatBigram: Wrong number of items in row %d at %s", p, where.c_str()));
+    }
     if (bg.words.empty()) {
       if (row.empty()) raise(8151, "ReadMatBigram: First row invalid (0 entries) at " + where);
     } else {

@@ -37,9 +37,11 @@ J=7     S=2    E=3    l=-0.69
 struct Fixture {
   t::TempDir tmp;
   Fixture() { t::spit(tmp / "wl", "!ENTER\n!EXIT\na\nb\n"); }
+  // Under a 300 MB address-space limit: sizes must come from the data.
   t::RunResult run(const std::string& bg, const std::string& opts = "") {
     t::spit(tmp / "bg", bg);
-    return t::run(t::tool("HBuild") + " " + opts + " -m " + tmp / "bg " + tmp / "wl " + tmp / "o.slf");
+    return t::run("ulimit -v 300000; " + t::tool("HBuild") + " " + opts + " -m " + tmp / "bg " +
+                  tmp / "wl " + tmp / "o.slf");
   }
 };
 
@@ -87,6 +89,9 @@ TEST(HBuildMatrixTool, MalformedErrors) {
       {"a 0 0.2*2", "a 0 0.2y*2", "Float expected (0.2y*2) at line 2 of "},
       {"!ENTER 0 0.5 0.5 0\n", "\\data\\\n!ENTER 0 0.5 0.5 0\n", "not a matrix bigram: "},
       {"!ENTER 0 0.5 0.5 0", "!ENTER", "First row invalid (0 entries) at line 1 of "},
+      // Repeats beyond any row's length are not expanded (this one took 8 GB).
+      {"a 0 0.2*2", "a 0 0.2*2147483648", "Wrong number of items in row 2 at line 2 of "},
+      {"!ENTER 0 0.5 0.5 0", "!ENTER 0.5*2147483648", "More columns than rows in bigram "},
   };
   for (const auto& c : cases) {
     Fixture f;

@@ -186,3 +186,19 @@ TEST(Slf, HtkDecoderLatticesRoundTrip) {
     EXPECT_EQ(format_slf(read_slf(path), opt), test::slurp(path)) << name;
   }
 }
+
+// Counts larger than the file can hold are format errors found before
+// anything is allocated (N=2147483647 once asked for 292 GB), and counts
+// beyond an int are refused rather than wrapped.
+TEST(Slf, CountsAreCheckedAgainstTheFile) {
+  const std::string body = "I=0 W=!NULL\nI=1 W=A\nJ=0 S=0 E=1\n";
+  for (const char* head : {"N=2147483647 L=1\n", "N=2 L=100000000\n"}) {
+    HtkError e = test::expect_htk_error([&] { parse_slf(head + body, "big.slf"); });
+    EXPECT_EQ(e.code(), 8250) << head;
+    EXPECT_NE(std::string(e.what()).find("cannot be held in the"), std::string::npos) << e.what();
+  }
+  HtkError e = test::expect_htk_error([&] { parse_slf("N=99999999999 L=1\n" + body, "big.slf"); });
+  EXPECT_EQ(e.code(), 8250);
+  EXPECT_NE(std::string(e.what()).find("N field value out of range"), std::string::npos) << e.what();
+  EXPECT_EQ(parse_slf("N=2 L=1\n" + body, "ok.slf").nodes.size(), 2u);
+}
