@@ -10,6 +10,10 @@
 namespace ghtk {
 
 namespace {
+constexpr size_t kMaxLabelName = 1024;  // HTK's MAXSTRLEN
+}  // namespace
+
+namespace {
 
 std::string tri_stripped(std::string s) {
   size_t minus = s.find('-');
@@ -228,6 +232,11 @@ int LabelEditor::triphonise(List& ll, bool left, bool right, const std::string* 
     if (word_bound(lid) || word_bound(&centre)) lid = nullptr;
     if (word_bound(rid) || word_bound(&centre)) rid = nullptr;
     std::string tri = (lid ? *lid + "-" : "") + centre + (rid ? "+" + *rid : "");
+    // HTK builds the name in a MAXSTRLEN (1024) buffer and overflows it
+    // (repeated TC grows names threefold each time); we stop instead.
+    if (tri.size() >= kMaxLabelName)
+      raise(1232, strf("TriPhonise: context label name longer than %zu characters (%.40s...)",
+                       kMaxLabelName - 1, tri.c_str()));
     if (tri != centre) ++count;
     pool_[ll[i]].name = tri;
   }

@@ -4,6 +4,7 @@
 // warnings on a hand-checked edit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "htkio/base/report.h"
@@ -76,4 +77,23 @@ TEST(LabelEditor, CountsOneEditOfEachKind) {
   EXPECT_EQ(n.merges, 1);
   EXPECT_EQ(n.changes, 1);
   EXPECT_EQ(n.adds, 0);
+}
+
+// Each TC makes names from already expanded neighbours, three times longer
+// per command; HTK overflows its 1024-byte buffer (it crashes from the
+// sixth TC on ten labels), we stop with an error.
+TEST(LabelEditor, ContextNamesLongerThanHtksBufferAreAnError) {
+  const Transcription ten = parse_label_text("a\nb\nc\nd\ne\nf\ng\nh\ni\nj\n", "t.lab", LabelFormat::HTK);
+  std::string log;
+  Reporter rep("HLEd", &log, 0);
+  const EditScript five = parse_edit_script("TC\nTC\nTC\nTC\nTC\n", "s.led");
+  LabelEditor ok(five, LabelEditOptions{});
+  // The longest name HTK 3.4.1 writes after five TCs has 481 characters.
+  const Transcription edited = ok.edit(ten, rep);
+  size_t longest = 0;
+  for (const Label& l : edited.alternatives[0].labels) longest = std::max(longest, l.name.size());
+  EXPECT_EQ(longest, 481u);
+  const EditScript six = parse_edit_script("TC\nTC\nTC\nTC\nTC\nTC\n", "s.led");
+  LabelEditor too_long(six, LabelEditOptions{});
+  EXPECT_EQ(expect_htk_error([&] { too_long.edit(ten, rep); }).code(), 1232);
 }
