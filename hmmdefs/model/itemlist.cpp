@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cstring>
 #include <deque>
 
@@ -105,7 +106,8 @@ class Parser {
     int n = 0;
     while (std::isdigit(ch())) {
       if (++n > 19) error("Integer too long!");
-      v = v * 10 + (ch() - '0');
+      // 19 digits can exceed a long: saturate (the value is clamped below).
+      v = v > (LONG_MAX - 9) / 10 ? LONG_MAX : v * 10 + (ch() - '0');
       next();
     }
     return static_cast<int>(std::clamp<long>(v, lo, hi));

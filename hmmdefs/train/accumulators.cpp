@@ -25,7 +25,8 @@ __int128 to_fixed(double d) {
   const double x = d * 0x1p-6;
   const int64_t a = static_cast<int64_t>(x);
   const double r = (x - static_cast<double>(a)) * 0x1p62;
-  return (static_cast<__int128>(a) << 62) + static_cast<int64_t>(r);
+  // a * 2^62 as a product: shifting a negative value left is undefined.
+  return static_cast<__int128>(a) * (static_cast<__int128>(1) << 62) + static_cast<int64_t>(r);
 }
 
 double from_fixed(__int128 v) { return std::ldexp(static_cast<double>(v), -kFracBits); }

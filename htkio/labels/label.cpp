@@ -58,8 +58,6 @@ bool is_numeric(const std::string& s) {
   return true;
 }
 
-// Times are doubles in HTK and printed with %.0f: round half to even.
-int64_t to_time(double t) { return static_cast<int64_t>(std::nearbyint(t)); }
 
 void strip_triphone(std::string& s) {
   size_t minus = s.find('-');
@@ -167,16 +165,25 @@ class Scanner {
   bool htk_, dot_ends_, strip_;
 };
 
+// Times are doubles in HTK and printed with %.0f: round half to even. We
+// keep them in 64 bits of 100 ns (29,000 years); a time beyond that is an
+// error naming the line (it used to overflow, and the label lost its times).
+int64_t to_time(const Scanner& sc, double t, int code) {
+  const double r = std::nearbyint(t);
+  if (!(r > -9.2e18 && r < 9.2e18)) sc.fail(code, strf("Label time %g out of range", t));
+  return static_cast<int64_t>(r);
+}
+
 // One HTK label list (LoadHTKList).
 LabelList load_htk_list(Scanner& sc, double scale) {
   LabelList ll;
   while (sc.sym == Sym::Num || sc.sym == Sym::Str) {
     Label lab;
     if (sc.sym == Sym::Num) {
-      lab.start = to_time(sc.num * scale);
+      lab.start = to_time(sc, sc.num * scale, 6550);
       sc.next();
       if (sc.sym == Sym::Num) {
-        lab.end = to_time(sc.num * scale);
+        lab.end = to_time(sc, sc.num * scale, 6550);
         sc.next();
       }
     }
@@ -235,10 +242,10 @@ Transcription load_timit(Scanner& sc) {
   sc.next();
   while (sc.sym == Sym::Num) {
     Label lab;
-    lab.start = to_time(sc.num * 625);
+    lab.start = to_time(sc, sc.num * 625, 6552);
     sc.next();
     if (sc.sym != Sym::Num) sc.fail(6552, "LoadTIMITLabels: End Time expected in TIMIT Label File");
-    lab.end = to_time(sc.num * 625);
+    lab.end = to_time(sc, sc.num * 625, 6552);
     sc.next();
     if (sc.sym != Sym::Str)
       sc.fail(6552, "LoadTIMITLabels: Label Name expected in TIMIT Label File");
@@ -273,8 +280,8 @@ Transcription load_esps(Scanner& sc) {
     Label lab;
     double start = end;
     end = sc.num * 1.0e7;
-    lab.start = to_time(start);
-    lab.end = to_time(end);
+    lab.start = to_time(sc, start, 6553);
+    lab.end = to_time(sc, end, 6553);
     sc.next();  // colour
     sc.next();
     if (sc.sym != Sym::Str)

@@ -73,3 +73,16 @@ TEST(ItemList, Errors) {
   e = expect_htk_error([&] { parse_item_list("{SIL.state[2-3]", pos, golden_set()); });
   EXPECT_NE(std::string(e.what()).find("} expected"), std::string::npos) << e.what();
 }
+
+// A 19-digit index is clamped like any index out of range (it used to
+// overflow a long); 20 digits are HTK's "Integer too long!".
+TEST(ItemList, HugeIndicesAreClamped) {
+  const ItemList huge = parse("{SIL.state[9999999999999999999].mix}", 'p');
+  const ItemList beyond = parse("{SIL.state[1000].mix}", 'p');
+  EXPECT_EQ(huge.items.size(), beyond.items.size());
+  EXPECT_EQ(huge.type, beyond.type);
+  size_t pos = 0;
+  HtkError e =
+      expect_htk_error([&] { parse_item_list("{SIL.state[99999999999999999999]}", pos, golden_set()); });
+  EXPECT_NE(std::string(e.what()).find("Integer too long!"), std::string::npos) << e.what();
+}

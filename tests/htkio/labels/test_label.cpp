@@ -173,3 +173,12 @@ TEST(Label, PatternsAndMasks) {
   EXPECT_EQ(spk, "spkA");
   EXPECT_FALSE(mask_match("*/%%%%_*", "spkA_001.rec", &spk));
 }
+
+// Times beyond 64 bits of 100 ns used to overflow (undefined behaviour)
+// and lose the label's times; they are an error naming the line.
+TEST(Label, TimesOutOfRangeAreAnError) {
+  expect_error("0 100 a\n1e30 2e30 b\n", "big.lab", LabelFormat::HTK, 6550, "Label time 1e+30 out of range");
+  expect_error("0 1e17 a\n", "big.phn", LabelFormat::TIMIT, 6552, "out of range");
+  Transcription t = parse_label_text("0 9e18 a\n", "ok.lab");
+  EXPECT_EQ(t.alternatives[0].labels[0].end, 9000000000000000000);
+}
