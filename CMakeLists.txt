@@ -14,6 +14,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
+# Sanitizer builds (./run test-asan, ./run test-tsan): e.g.
+# -DGHTK_SANITIZE=address,undefined or -DGHTK_SANITIZE=thread.
+set(GHTK_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize= list)")
+if(GHTK_SANITIZE)
+  add_compile_options(-fsanitize=${GHTK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GHTK_SANITIZE})
+  add_compile_definitions(GHTK_SANITIZED=1)
+endif()
+
 # libFuzzer targets (fuzz/): -DGHTK_FUZZ=ON with clang; never in the tests.
 option(GHTK_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(GHTK_FUZZ)

@@ -315,7 +315,7 @@ class Parser {
     s_.next();
   }
 
-  static constexpr int kMaxNesting = 10000;
+  static constexpr int kMaxNesting = 5000;
   Builder& b_;
   Scanner& s_;
   int depth_ = 0;

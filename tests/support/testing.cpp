@@ -14,6 +14,14 @@ namespace ghtk::test {
 std::string golden(const std::string& rel) { return std::string(GOLDEN_DIR) + "/" + rel; }
 std::string tool(const std::string& name) { return name; }
 std::string tool_dir() { return TOOL_DIR; }
+
+std::string memory_limit() {
+#ifdef GHTK_SANITIZED
+  return "";
+#else
+  return "ulimit -v 300000; ";
+#endif
+}
 std::string source(const std::string& rel) { return std::string(SOURCE_DIR) + "/" + rel; }
 
 std::string slurp(const std::string& path) {

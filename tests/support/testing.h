@@ -28,6 +28,12 @@ struct RunResult {
   int status = -1;  // exit status (128+signal if killed)
   std::string out, err;
 };
+// The command prefix that limits a tool's address space to 300 MB, so a
+// size taken on trust from an input fails the test instead of passing
+// slowly. Empty in sanitizer builds, which reserve far more address space
+// (there the sanitizer's own allocation limit catches the same mistake).
+std::string memory_limit();
+
 // Runs a shell command line in directory cwd ("" = current), capturing
 // stdout and stderr.
 RunResult run(const std::string& command, const std::string& cwd = "");

@@ -118,7 +118,7 @@ TEST(HBuildBigramTool, TruncatedAndOversizedCountsAreFormatErrors) {
   };
   for (const auto& [lm, message] : cases) {
     t::spit(tmp / "lm", lm);
-    auto r = t::run("ulimit -v 300000; " + t::tool("HBuild") + " -n " + tmp / "lm" +
+    auto r = t::run(t::memory_limit() + t::tool("HBuild") + " -n " + tmp / "lm" +
                     " -s '<s>' '</s>' " + tmp / "wl " + tmp / "o.slf");
     EXPECT_EQ(r.status, 8150 % 256) << r.err;
     EXPECT_NE(r.err.find(std::string("ERROR [+8150]  ") + message + tmp / "lm"), std::string::npos)

@@ -40,7 +40,7 @@ struct Fixture {
   // Under a 300 MB address-space limit: sizes must come from the data.
   t::RunResult run(const std::string& bg, const std::string& opts = "") {
     t::spit(tmp / "bg", bg);
-    return t::run("ulimit -v 300000; " + t::tool("HBuild") + " " + opts + " -m " + tmp / "bg " +
+    return t::run(t::memory_limit() + t::tool("HBuild") + " " + opts + " -m " + tmp / "bg " +
                   tmp / "wl " + tmp / "o.slf");
   }
 };

@@ -285,11 +285,11 @@ TEST(HParse, MalformedTriLoopsAndDeepNestingAreErrors) {
               std::string::npos)
         << g;
   }
-  const int n = 10001;
+  const int n = 5001;
   std::string deep = "(" + std::string(n, '[') + "a" + std::string(n, ']') + ")";
   HtkError e = expect_htk_error([&] { compile_grammar(deep, "d.gram"); });
   EXPECT_EQ(e.code(), 3150);
-  EXPECT_NE(std::string(e.what()).find("Grammar nested more than 10000 deep"), std::string::npos);
-  const int ok = 9999;
+  EXPECT_NE(std::string(e.what()).find("Grammar nested more than 5000 deep"), std::string::npos);
+  const int ok = 4999;
   EXPECT_NO_THROW(compile_grammar("(" + std::string(ok, '(') + "a" + std::string(ok, ')') + ")", "ok.gram"));
 }
