@@ -113,7 +113,7 @@ foreach(src ${TEST_SOURCES})
   if(TOOL_TARGETS)
     add_dependencies(${t} ${TOOL_TARGETS})
   endif()
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
 if(GHTK_FUZZ)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "htkio/base/cpu_clones.h"
 #include "htkio/base/error.h"
 
 namespace ghtk {
@@ -35,12 +36,12 @@ inline void eval_blocks(const float* mu, const float* iv, const float* gc, int d
     for (int l = 0; l < L; ++l) out[k * L + l] = -0.5f * sum[k][l];
 }
 
-__attribute__((target_clones("avx2", "default")))
+GHTK_CPU_CLONES
 void eval1(const float* mu, const float* iv, const float* gc, int dim, const float* x, float* out) {
   eval_blocks<1>(mu, iv, gc, dim, x, out);
 }
 
-__attribute__((target_clones("avx2", "default")))
+GHTK_CPU_CLONES
 void eval4(const float* mu, const float* iv, const float* gc, int dim, const float* x, float* out) {
   eval_blocks<4>(mu, iv, gc, dim, x, out);
 }

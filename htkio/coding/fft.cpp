@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "htkio/base/cpu_clones.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 #include "htkio/coding/htk_math.h"
@@ -75,7 +76,7 @@ __attribute__((always_inline)) inline void short_stage(float* __restrict re, flo
 
 // Wider vectors where the processor has them: the same IEEE operations
 // (no fused multiply-add), so the same values.
-__attribute__((target_clones("avx2", "default")))
+GHTK_CPU_CLONES
 void RealFft::transform(float* re, float* im) const {
   const int half = n_ / 2;
   for (const auto& [i, j] : swaps_) {
