@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <memory>
+#include <optional>
 
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/files.h"
@@ -130,12 +131,20 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
                       7111);
     return;
   }
-  if (!job.stats_file.empty()) write_file_atomic(job.stats_file, trainer.format_stats(), 2311);
+  // The statistics are opened (so an unwritable -s fails first, as in HTK)
+  // but only put in place once the models are saved: a failed save leaves
+  // neither.
+  std::optional<AtomicFile> stats;
+  if (!job.stats_file.empty()) {
+    stats.emplace(job.stats_file, 2311);
+    stats->write(trainer.format_stats());
+  }
   trainer.update(r);
   if (r.tracing(1))
     r.printf("Saving hmm's to dir %s\n", job.out_dir.empty() ? "Current" : job.out_dir.c_str());
   r.flush();
   save_hmm_set(hs, job.out_dir, job.out_ext, "", job.binary, mcfg);
+  if (stats) stats->commit();
   if (r.tracing(1)) {
     r.printf("Reestimation complete - average log prob per frame = %e\n",
              trainer.total_log_prob() / static_cast<double>(trainer.total_frames()));

@@ -11,6 +11,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "htkio/base/temp_cleanup.h"
 
 namespace ghtk {
 
@@ -27,25 +28,70 @@ bool file_exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
+namespace {
+
+// Where writing `path` really goes: through symbolic links (as fopen does)
+// to the file they name.
+std::string resolve_links(std::string path) {
+  for (int depth = 0; depth < 40; ++depth) {
+    struct stat st;
+    if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
+    char buf[4096];
+    const ssize_t n = ::readlink(path.c_str(), buf, sizeof buf - 1);
+    if (n < 0) return path;
+    std::string target(buf, static_cast<size_t>(n));
+    if (target.empty() || target[0] != '/') {
+      const size_t slash = path.rfind('/');
+      if (slash != std::string::npos) target = path.substr(0, slash + 1) + target;
+    }
+    path = target;
+  }
+  return path;
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(const std::string& path, int code, const char* function)
     : path_(path), code_(code) {
-  std::string templ = path + ".tmpXXXXXX";
+  target_ = resolve_links(path);
+  struct stat st;
+  const bool exists = ::stat(target_.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode)) {
+    // A FIFO, a device (/dev/null, /dev/stdout) or a socket is written
+    // directly, as HTK writes it; there is nothing to replace.
+    fp_ = std::fopen(target_.c_str(), "wb");
+    if (!fp_)
+      raise(code, strf("%s: Cannot create output file %s (%s)", function, path.c_str(),
+                       std::strerror(errno)));
+    return;
+  }
+  std::string templ = target_ + ".tmpXXXXXX";
   int fd = ::mkstemp(templ.data());
   if (fd < 0)
     raise(code, strf("%s: Cannot create output file %s (%s)", function, path.c_str(),
                      std::strerror(errno)));
-  // mkstemp makes the file 0600; give it the usual permissions.
-  mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
   tmp_ = templ;
+  cleanup_slot_ = register_temp(tmp_);
+  // mkstemp makes the file 0600: give it the mode the file has, or the
+  // usual one for a new file.
+  mode_t mode;
+  if (exists) {
+    mode = st.st_mode & 07777;
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  ::fchmod(fd, mode);
   fp_ = ::fdopen(fd, "wb");
 }
 
 AtomicFile::~AtomicFile() {
-  if (fp_) {
-    std::fclose(fp_);
+  if (!fp_) return;
+  std::fclose(fp_);
+  if (!tmp_.empty()) {
     ::unlink(tmp_.c_str());
+    unregister_temp(cleanup_slot_);
   }
 }
 
@@ -57,12 +103,18 @@ void AtomicFile::write(const void* data, size_t n) {
 void AtomicFile::commit() {
   if (!fp_) return;
   bool ok = std::fflush(fp_) == 0;
+  // The data reach the disk before the name points at them.
+  if (!tmp_.empty()) ok = ::fsync(::fileno(fp_)) == 0 && ok;
   ok = std::fclose(fp_) == 0 && ok;
   fp_ = nullptr;
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    ::unlink(tmp_.c_str());
-    raise(code_, strf("WriteFile: Cannot write %s", path_.c_str()));
+  if (tmp_.empty()) {
+    if (!ok) raise(code_, strf("WriteFile: Cannot write %s", path_.c_str()));
+    return;
   }
+  const bool renamed = ok && std::rename(tmp_.c_str(), target_.c_str()) == 0;
+  if (!renamed) ::unlink(tmp_.c_str());
+  unregister_temp(cleanup_slot_);
+  if (!renamed) raise(code_, strf("WriteFile: Cannot write %s", path_.c_str()));
 }
 
 void write_file_atomic(const std::string& path, const std::string& data, int code) {

@@ -12,8 +12,11 @@ std::string read_file(const std::string& path, int code = 5010,
                       const char* function = "ReadFile");
 bool file_exists(const std::string& path);
 
-// An output file written under "<path>.tmpXXXXXX" and renamed to path on
-// commit(). Destroyed without commit(), it removes the temporary.
+// An output file written under "<path>.tmpXXXXXX", flushed to disk and
+// renamed to path on commit(). Destroyed without commit(), or when the
+// process is stopped by SIGTERM/SIGINT/SIGHUP, it removes the temporary. A
+// path that is a symbolic link is written through to the file it names; a
+// FIFO or a device (/dev/null) is written directly, as HTK writes it.
 class AtomicFile {
  public:
   AtomicFile(const std::string& path, int code = 5010, const char* function = "OpenOutput");
@@ -28,9 +31,10 @@ class AtomicFile {
   const std::string& path() const { return path_; }
 
  private:
-  std::string path_, tmp_;
+  std::string path_, target_, tmp_;  // tmp_ "" when writing directly
   std::FILE* fp_ = nullptr;
   int code_;
+  int cleanup_slot_ = -1;
 };
 
 // Writes text to path atomically.

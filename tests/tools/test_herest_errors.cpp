@@ -125,3 +125,17 @@ TEST(HERestErrors, UnknownUpdateFlag) {
   EXPECT_NE(r.err.find("ERROR [+2320]  SetuFlags: Unknown update flag q"), std::string::npos)
       << r.err;
 }
+
+// The -s statistics are put in place only with the models: when the models
+// cannot be saved (no output directory), neither file is left.
+TEST(HERestErrors, FailedSaveLeavesNoStatistics) {
+  TempDir d;
+  setup_recipe_dir(d);
+  spit(d / "one.scp", "corpus/data/u1_train_001.usr\n");
+  RunResult r = run(herest("-I corpus/ref.mlf -s stats -S one.scp -H " + kHmm2 +
+                           " -M nosuch models.lst"),
+                    d.path());
+  EXPECT_EQ(r.status, 7011 % 256) << r.err;
+  EXPECT_FALSE(ghtk::file_exists(d / "stats"));
+  EXPECT_EQ(run("ls | grep -c tmp", d.path()).out, "0\n");
+}
