@@ -92,6 +92,16 @@ void check_hmm_set(HmmSet& hs) {
     raise(7030, strf("CheckHSet: stream widths add up to %d, vector size is %d", sum, hs.opts.vec_size));
   Checker c{hs.opts, {}};
   for (HmmDef* h : hs.physical_hmms()) c.hmm(*h);
+  // Variance macros no Gaussian uses (the varFloorN floors) are read on
+  // trust by HTK; a negative or non-numeric one is a damaged file. (Zero is
+  // a valid floor: a dimension without variance.)
+  for (const MacroEntry* m : hs.table_order()) {
+    if (m->type != 'v' || !m->vec) continue;
+    for (int k = 0; k < m->vec->size(); ++k)
+      if (!(m->vec->v[k] >= 0.0f) || !std::isfinite(m->vec->v[k]))
+        raise(7030, strf("CheckHSet: variance %d of macro ~v \"%s\" is negative or not a number (%e)",
+                         k + 1, m->name.c_str(), m->vec->v[k]));
+  }
 }
 
 }  // namespace ghtk

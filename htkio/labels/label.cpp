@@ -184,6 +184,10 @@ LabelList load_htk_list(Scanner& sc, double scale) {
       sc.next();
       if (sc.sym == Sym::Num) {
         lab.end = to_time(sc, sc.num * scale, 6550);
+        // HTK keeps such a label; every tool then measures it wrongly.
+        if (lab.end < lab.start)
+          sc.fail(6550, strf("LoadHTKList: Label starts at %lld, after its end %lld",
+                             static_cast<long long>(lab.start), static_cast<long long>(lab.end)));
         sc.next();
       }
     }

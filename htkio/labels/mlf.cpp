@@ -248,6 +248,11 @@ void LabelStore::add_mlf(const std::string& path) {
     }
     pos = next;
   }
+  // HTK reads a truncated last entry as if it ended there; it is a damaged
+  // file (every MLF HTK writes or ships ends its entries with ".").
+  if (in_entry)
+    raise(6551, strf("LoadMasterFile: entry \"%s\" at line %d of %s has no terminating \".\"",
+                     added.back().written.c_str(), added.back().first_line - 1, path.c_str()));
   impl_->paths.push_back(path);
   impl_->texts.push_back(std::move(text));
   for (Entry& e : added) {

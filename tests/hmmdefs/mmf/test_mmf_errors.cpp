@@ -302,3 +302,17 @@ TEST(MmfErrors, SaveToMissingDirectoryLeavesNothing) {
 }
 
 }  // namespace
+
+// A variance floor macro that no Gaussian uses is checked too: negative or
+// not a number is a damaged file (HTK reads it on trust); zero is a valid
+// floor.
+TEST(MmfErrors, NegativeVarianceFloorMacro) {
+  Case c;
+  HtkError e = c.load(std::string(kOpts) + "~v \"varFloor1\"\n<VARIANCE> 2 0.1 -0.2\n" + kModel);
+  EXPECT_EQ(Case::inner(e).code, 7030);
+  EXPECT_NE(Case::inner(e).text.find("variance 2 of macro ~v \"varFloor1\" is negative"),
+            std::string::npos)
+      << Case::inner(e).text;
+  ghtk::test::spit(c.dir / "mmf", std::string(kOpts) + "~v \"varFloor1\"\n<VARIANCE> 2 0 0.1\n" + kModel);
+  EXPECT_NO_THROW(load_hmm_set({c.dir / "mmf"}, c.dir / "list", MmfConfig{}));
+}

@@ -182,3 +182,10 @@ TEST(Label, TimesOutOfRangeAreAnError) {
   Transcription t = parse_label_text("0 9e18 a\n", "ok.lab");
   EXPECT_EQ(t.alternatives[0].labels[0].end, 9000000000000000000);
 }
+
+// A label that ends before it starts: HTK keeps it; it is an error here.
+TEST(Label, StartAfterEndIsAnError) {
+  expect_error("0 100 a\n300 200 b\n", "rev.lab", LabelFormat::HTK, 6550,
+               "LoadHTKList: Label starts at 300, after its end 200");
+  EXPECT_NO_THROW(parse_label_text("0 100 a\n100 100 b\n", "zero.lab"));  // zero length is fine
+}

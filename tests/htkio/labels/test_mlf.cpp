@@ -100,11 +100,11 @@ TEST(Mlf, EntryAfterLastHitIsTriedFirstAsHtkDoes) {
   EXPECT_EQ(first_name(store.load("x/a.lab")), "first");
 }
 
-TEST(Mlf, FixedAndGeneralPatternsAndLastEntryWithoutDot) {
+TEST(Mlf, FixedAndGeneralPatterns) {
   TempDir d;
   spit(d / "p.mlf",
        "#!MLF!#\n\"dir/one.lab\"\none\n.\n\n\"*/t?o.lab\"\ntwo\n.\n\"*/x/*.lab\"\nthree\n.\n"
-       "\"*/last.lab\"\n0 1 last\n");
+       "\"*/last.lab\"\n0 1 last\n.");
   LabelStore store;
   store.add_mlf(d / "p.mlf");
   EXPECT_EQ(first_name(store.load("dir/one.lab")), "one");
@@ -112,6 +112,20 @@ TEST(Mlf, FixedAndGeneralPatternsAndLastEntryWithoutDot) {
   EXPECT_EQ(first_name(store.load("a/b/two.lab")), "two");
   EXPECT_EQ(first_name(store.load("a/x/c.lab")), "three");
   EXPECT_EQ(first_name(store.load("last.lab")), "last");
+}
+
+// HTK reads a last entry without its "." as if the file ended it: a
+// truncated MLF, which GraspHTK names instead.
+TEST(Mlf, LastEntryWithoutDotIsAnError) {
+  TempDir d;
+  spit(d / "t.mlf", "#!MLF!#\n\"*/a.lab\"\n0 1 a\n.\n\"*/last.lab\"\n0 1 last\n");
+  LabelStore store;
+  HtkError e = expect_htk_error([&] { store.add_mlf(d / "t.mlf"); });
+  EXPECT_EQ(e.code(), 6551);
+  EXPECT_NE(std::string(e.what()).find("entry \"*/last.lab\" at line 5 of " + d / "t.mlf" +
+                                       " has no terminating \".\""),
+            std::string::npos)
+      << e.what();
 }
 
 TEST(Mlf, LabelFilesBesideDataOrInLabelDir) {
