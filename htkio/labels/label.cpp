@@ -137,10 +137,10 @@ class Scanner {
         sym = Sym::Lev;
         return;
       }
-    } else {
+    } else {  // the first character always belongs to the word, even '\v' or '\f'
+      do str += t_[pos_++];
       while (pos_ < t_.size() && str.size() < 255 &&
-             !std::isspace(static_cast<unsigned char>(t_[pos_])) && t_[pos_] != ',')
-        str += t_[pos_++];
+             !std::isspace(static_cast<unsigned char>(t_[pos_])) && t_[pos_] != ',');
     }
     if (!quoted && is_numeric(str)) {
       num = std::strtod(str.c_str(), nullptr);

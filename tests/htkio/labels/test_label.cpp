@@ -120,6 +120,15 @@ TEST(Label, EspsLabelsChainEndTimes) {
   EXPECT_EQ(format_label_text(t), "0 1383750 h#\n1383750 2000000 sh\n2000000 2500000 ix\n");
 }
 
+// A vertical tab or form feed is white space that ends a word but is not
+// skipped before one: HTK makes it the first character of the next word
+// (a parser that skipped nothing and took nothing looped for ever).
+TEST(Label, EspsWordMayStartWithVerticalTab) {
+  Transcription t = parse_label_text("signal x\ncolor 121\vfield 1\n#\n0.10 121 iy\n0.2 121 \vb\n",
+                                     "v.lab", LabelFormat::ESPS);
+  EXPECT_EQ(format_label_text(t), "0 1000000 iy\n1000000 2000000 \\013b\n");
+}
+
 TEST(Label, EspsErrors) {
   expect_error("signal foo\n", "e", LabelFormat::ESPS, 6553, "Unexpected EOF");
   expect_error("signal x\nnfields 2\n#\n", "e", LabelFormat::ESPS, 6553, "single field");
