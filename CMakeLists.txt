@@ -23,7 +23,9 @@ if(GHTK_SANITIZE)
   add_compile_definitions(GHTK_SANITIZED=1)
 endif()
 
-# libFuzzer targets (fuzz/): -DGHTK_FUZZ=ON with clang; never in the tests.
+# Fuzz targets (fuzz/NAME_fuzz.cpp): with -DGHTK_FUZZ=ON (clang) libFuzzer
+# executables for ./run fuzz; otherwise each is a test that replays its
+# seeds and fixed mutations of them.
 option(GHTK_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(GHTK_FUZZ)
   include(fuzz/fuzzing.cmake)
@@ -116,6 +118,4 @@ foreach(src ${TEST_SOURCES})
   gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
-if(GHTK_FUZZ)
-  add_subdirectory(fuzz)
-endif()
+add_subdirectory(fuzz)
