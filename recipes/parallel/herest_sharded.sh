@@ -1,8 +1,9 @@
-#!/bin/sh
+#!/usr/bin/env bash
 # One HERest iteration with the training list split over several processes
 # on one machine, HTK's way: each shard writes an accumulator file
 # (HERest -p N), then one run merges them and updates (HERest -p 0).
-# The models are the same bytes as one HERest over the whole list.
+# The models are the same bytes as one HERest over the whole list. When a
+# shard fails, the shards still running are stopped and its log is shown.
 #
 # usage: herest_sharded.sh -n SHARDS [-P PROCS] -S train.scp -M outdir \
 #            [other HERest options] hmmList
@@ -11,33 +12,52 @@
 #   everything else is passed to every HERest run unchanged (-C -I -H -t
 #   -m -u -v -w -s -B -j ...; -s and the model update happen in the merge).
 # HERest is taken from $HEREST, else from PATH.
-set -eu
+set -euo pipefail
+source "$(dirname "$0")/shard_lib.sh"
 HEREST=${HEREST:-HERest}
-shards=""; procs=""; scp=""; out=""
-pass=""
-quote() { printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")"; }
-while [ $# -gt 1 ]; do
-  case "$1" in
-    -n) shards=$2; shift 2 ;;
-    -P) procs=$2; shift 2 ;;
-    -S) scp=$2; shift 2 ;;
-    -M) out=$2; shift 2 ;;
-    *) pass="$pass $(quote "$1")"; shift ;;
-  esac
-done
-[ $# -eq 1 ] || { echo "herest_sharded.sh: HMM list expected last" >&2; exit 2; }
-list=$1
-[ -n "$shards" ] && [ -n "$scp" ] && [ -n "$out" ] || {
+procs=""
+usage() {
   echo "usage: herest_sharded.sh -n SHARDS [-P PROCS] -S scp -M outdir [HERest options] hmmList" >&2
-  exit 2; }
+  exit 2
+}
+script_option() { [ "$1" = -P ] && { procs=$2; return 2; }; return 0; }
+parse_shard_args "$@"
 procs=${procs:-$shards}
-work="$out/shards"
-rm -rf "$work"; mkdir -p "$work"
-# Round robin keeps the shards' sizes even whatever the list's order.
-awk -v n="$shards" -v dir="$work" 'NF { print > (dir "/list." (NR - 1) % n + 1) }' "$scp"
-seq 1 "$shards" | while read -r i; do [ -f "$work/list.$i" ] || : > "$work/list.$i"; done
-export HEREST work list
-seq 1 "$shards" | xargs -P "$procs" -I{} sh -c \
-  "[ -s \"\$work/list.{}\" ] || exit 0; eval \"\$HEREST $pass -p {} -S \\\"\$work/list.{}\\\" -M \\\"\$work\\\" \\\"\$list\\\"\" > \"\$work/log.{}\" 2>&1 || { cat \"\$work/log.{}\" >&2; exit 255; }"
-accs=$(for i in $(seq 1 "$shards"); do [ -f "$work/HER$i.acc" ] && printf '%s ' "$work/HER$i.acc"; done)
-eval "\"\$HEREST\" $pass -p 0 -M \"\$out\" \"\$list\" $accs"
+[[ $procs =~ ^[1-9][0-9]*$ ]] || die "-P wants a positive number of processes, not '$procs'"
+split_training_list
+remove_stale_models
+
+declare -A running=()  # pid -> shard
+stop_shards() {
+  [ ${#running[@]} -gt 0 ] || return 0
+  kill "${!running[@]}" 2>/dev/null || true
+  wait "${!running[@]}" 2>/dev/null || true
+  running=()
+}
+trap 'stop_shards; exit 143' TERM INT HUP
+
+# Waits for one shard; a failure stops the others and ends the run.
+reap_one() {
+  local pid status=0
+  wait -n -p pid "${!running[@]}" || status=$?
+  local i=${running[$pid]}
+  unset "running[$pid]"
+  if [ "$status" -ne 0 ]; then
+    stop_shards
+    echo "herest_sharded.sh: shard $i failed (exit $status; log $work/log.$i), the other shards were stopped" >&2
+    cat "$work/log.$i" >&2
+    exit "$status"
+  fi
+}
+
+for ((i = 1; i <= shards; ++i)); do
+  [ -s "$work/list.$i" ] || continue
+  while [ ${#running[@]} -ge "$procs" ]; do reap_one; done
+  "$HEREST" "${herest_args[@]}" -p "$i" -S "$work/list.$i" -M "$work" "$list" > "$work/log.$i" 2>&1 &
+  running[$!]=$i
+done
+while [ ${#running[@]} -gt 0 ]; do reap_one; done
+
+accs=()
+for ((i = 1; i <= shards; ++i)); do [ -f "$work/HER$i.acc" ] && accs+=("$work/HER$i.acc"); done
+exec "$HEREST" "${herest_args[@]}" -p 0 -M "$out" "$list" "${accs[@]}"

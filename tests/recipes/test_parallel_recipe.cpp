@@ -1,5 +1,7 @@
-// The sharded-training recipes (recipes/parallel): the list split over
-// processes and merged gives the same model bytes as one HERest run.
+// The sharded-training recipe on one machine (recipes/parallel/
+// herest_sharded.sh): the list split over processes and merged gives the
+// same model bytes as one HERest run, whatever the paths hold; a failed
+// shard stops the others. The Slurm recipe: test_slurm_recipe.cpp.
 #include <gtest/gtest.h>
 
 #include "htkio/base/files.h"
@@ -36,6 +38,21 @@ TEST(HERestRecipe, XargsShardsEqualSingleRun) {
   EXPECT_EQ(slurp(d / "stats"), stats_single);
 }
 
+// Spaces and quotes in the list's, the output's and HERest's paths.
+TEST(HERestRecipe, AwkwardPathsAreSafe) {
+  TempDir d;
+  setup_recipe_dir(d);
+  single_run(d);
+  run("mkdir \"in put's\" \"my bin\" && cp train.scp \"in put's/\" && ln -s " + tool_dir() +
+          "/HERest \"my bin/HERest\"",
+      d.path());
+  RunResult r = run("HEREST=\"$PWD/my bin/HERest\" " + source("recipes/parallel/herest_sharded.sh") +
+                        " -n 3 -S \"in put's/train.scp\" -M \"out dir's\" " + kOpts + " models.lst",
+                    d.path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(slurp(d / "out dir's/hmmdefs"), slurp(d / "single/hmmdefs"));
+}
+
 TEST(HERestRecipe, ShardingFailureIsReported) {
   TempDir d;
   setup_recipe_dir(d);
@@ -48,34 +65,54 @@ TEST(HERestRecipe, ShardingFailureIsReported) {
   EXPECT_FALSE(file_exists(d / "sharded/hmmdefs"));
 }
 
-// The Slurm template, run through a stand-in sbatch that executes each
-// array task and then the merge job in order.
-TEST(HERestRecipe, SlurmTemplateEqualsSingleRun) {
+// Shard 1 fails once shards 2 and 3 run, which would run for a minute: they
+// are stopped (and waited for) before the script exits with shard 1's status.
+TEST(HERestRecipe, FailedShardStopsTheOthers) {
   TempDir d;
   setup_recipe_dir(d);
-  single_run(d);
-  run("mkdir bin", d.path());
-  spit(d / "bin/sbatch", R"(#!/bin/sh
-wrap=""; array=""
-for a in "$@"; do
-  case "$a" in
-    --wrap=*) wrap=${a#--wrap=} ;;
-    --array=*) array=${a#--array=} ;;
-  esac
-done
-if [ -n "$array" ]; then
-  for i in $(seq ${array%-*} ${array#*-}); do SLURM_ARRAY_TASK_ID=$i sh -c "$wrap" > /dev/null || exit 1; done
-else
-  sh -c "$wrap" > /dev/null || exit 1
+  spit(d / "fake_herest", R"sh(#!/bin/sh
+while [ $# -gt 0 ]; do [ "$1" = -p ] && shard=$2; shift; done
+if [ "$shard" = 1 ]; then
+  until [ "$(cat pids 2>/dev/null | wc -l)" -ge 2 ]; do sleep 0.05; done
+  echo "shard 1 broke" >&2; exit 3
 fi
-echo 42
-)");
-  run("chmod +x bin/sbatch", d.path());
-  RunResult r = run("PATH=" + d.path() + "/bin:$PATH HEREST=" + tool("HERest") + " THREADS=2 " +
-                        source("recipes/parallel/herest_slurm.sh") +
-                        " -n 4 -S train.scp -M slurm " + kOpts + " models.lst",
+echo $$ >> pids
+exec sleep 60
+)sh");
+  run("chmod +x fake_herest", d.path());
+  RunResult r = run("HEREST=./fake_herest " + source("recipes/parallel/herest_sharded.sh") +
+                        " -n 3 -S train.scp -M sharded models.lst",
                     d.path());
-  ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("submitted accumulation array 42"), std::string::npos) << r.out;
-  EXPECT_EQ(slurp(d / "slurm/hmmdefs"), slurp(d / "single/hmmdefs"));
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.err.find("shard 1 failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("shard 1 broke"), std::string::npos) << r.err;
+  EXPECT_EQ(run("wc -l < pids", d.path()).out, "2\n");
+  RunResult alive = run("for p in $(cat pids 2>/dev/null); do kill -0 $p 2>/dev/null && echo $p; done; true",
+                        d.path());
+  EXPECT_EQ(alive.out, "");
+}
+
+// A previous run's models are removed first: a failed rerun leaves none.
+TEST(HERestRecipe, StaleModelsAreRemoved) {
+  TempDir d;
+  setup_recipe_dir(d);
+  run("mkdir sharded && echo old > sharded/hmmdefs", d.path());
+  spit(d / "bad.mlf", "#!MLF!#\n\"*/u1_train_003.lab\"\nSIL\nNOSUCH\nSIL\n.\n");
+  RunResult r = run("HEREST=" + tool("HERest") + " " + source("recipes/parallel/herest_sharded.sh") +
+                        " -n 2 -S train.scp -M sharded -I bad.mlf " + kOpts + " models.lst",
+                    d.path());
+  EXPECT_NE(r.status, 0);
+  EXPECT_FALSE(file_exists(d / "sharded/hmmdefs"));
+}
+
+TEST(HERestRecipe, ShardCountMustBePositive) {
+  TempDir d;
+  setup_recipe_dir(d);
+  for (const char* n : {"0", "-2", "x"}) {
+    RunResult r = run(source("recipes/parallel/herest_sharded.sh") + " -n " + n +
+                          " -S train.scp -M sharded models.lst",
+                      d.path());
+    EXPECT_EQ(r.status, 2) << n;
+    EXPECT_NE(r.err.find("positive number of shards"), std::string::npos) << r.err;
+  }
 }
