@@ -2,7 +2,7 @@
 // 25 ms Hamming window every 10 ms, 26 channels, 12 cepstra + c0, deltas and
 // accelerations), the HTK Book's front end. Synthesises a corpus of
 // speech-like WAV files (voiced harmonics under moving formants, noise,
-// pauses), runs our HCopy on it with -j 1 and -j 2 and, with --htk, HTK
+// pauses), runs our HCopy on it with -N 1 and -N 2 and, with --htk, HTK
 // 3.4.1's HCopy on the same files, and prints frames per second of CPU time
 // (per core) and of wall time, the ratio to HTK, and whether the outputs
 // are byte-identical. Each figure is the best of --reps runs.
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   // Each run writes into an emptied folder; the runs alternate, and the
   // best of `reps` counts (the machine may be shared).
   const std::string cfg = " -C " + dir + "/config -S ";
-  const std::string cmds[3] = {ours + cfg + dir + "/ours1.scp", ours + " -j 2" + cfg + dir + "/ours2.scp",
+  const std::string cmds[3] = {ours + cfg + dir + "/ours1.scp", ours + " -N 2" + cfg + dir + "/ours2.scp",
                                htk.empty() ? "" : htk + cfg + dir + "/htk.scp"};
   Timing best[3];
   for (int rep = 0; rep < reps; ++rep)
@@ -166,15 +166,15 @@ int main(int argc, char** argv) {
       best[k].ok = t.ok && (rep == 0 || best[k].ok);
     }
   std::printf("best of %d runs each:\n", reps);
-  report("GraspHTK HCopy -j 1", best[0]);
-  report("GraspHTK HCopy -j 2", best[1]);
+  report("GraspHTK HCopy -N 1", best[0]);
+  report("GraspHTK HCopy -N 2", best[1]);
   const bool same_j = std::system(("diff -r -q " + dir + "/ours1 " + dir + "/ours2 > /dev/null").c_str()) == 0;
-  std::printf("-j 2: %.2fx the -j 1 wall speed; outputs %s\n", best[0].wall / best[1].wall,
+  std::printf("-N 2: %.2fx the -N 1 wall speed; outputs %s\n", best[0].wall / best[1].wall,
               same_j ? "byte-identical" : "DIFFER");
   if (!htk.empty()) {
     report("HTK 3.4.1 HCopy", best[2]);
     const bool same = std::system(("diff -r -q " + dir + "/ours1 " + dir + "/htk > /dev/null").c_str()) == 0;
-    std::printf("GraspHTK / HTK, frames per CPU second: %.2fx (one core); -j 2 wall: %.2fx; "
+    std::printf("GraspHTK / HTK, frames per CPU second: %.2fx (one core); -N 2 wall: %.2fx; "
                 "outputs %s\n",
                 best[2].cpu / best[0].cpu, best[2].wall / best[1].wall,
                 same ? "byte-identical to HTK's" : "DIFFER from HTK's");

@@ -210,11 +210,11 @@ int main(int argc, char** argv) {
     const double sec = seconds_since(t0);
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     if (threads == 1)  // CPU time is the fairer figure on a loaded machine
-      std::printf("GraspHTK HERest -j 1: %.3f s CPU, %.0f frames/s of CPU\n", cpu,
+      std::printf("GraspHTK HERest -N 1: %.3f s CPU, %.0f frames/s of CPU\n", cpu,
                   tr.total_frames() / cpu);
     const double fps = tr.total_frames() / sec;
     if (threads == 1) fps1 = fps;
-    std::printf("GraspHTK HERest -j %d: %.3f s, %.0f frames/s (avg log prob/frame %.5f)%s\n",
+    std::printf("GraspHTK HERest -N %d: %.3f s, %.0f frames/s (avg log prob/frame %.5f)%s\n",
                 threads, sec, fps, tr.total_log_prob() / tr.total_frames(),
                 threads == 2 ? strf(", %.2fx the 1-thread speed", fps / fps1).c_str() : "");
   }
@@ -232,8 +232,8 @@ int main(int argc, char** argv) {
   if (!htk.empty()) {
     const double h = run_tool(htk, "HTK 3.4.1 HERest");
     if (!ours.empty()) {
-      const double o = run_tool(ours, "GraspHTK HERest -j 1");
-      run_tool(ours + " -j 2", "GraspHTK HERest -j 2");
+      const double o = run_tool(ours, "GraspHTK HERest -N 1");
+      run_tool(ours + " -N 2", "GraspHTK HERest -N 2");
       std::printf("speed-up over HTK (1 thread, whole process): %.2fx\n", o / h);
     }
   }

@@ -46,7 +46,6 @@ int main(int argc, char** argv) {
       {'a', "i", "i", "Take segments from level i labels", "1"},
       {'e', "f", "t", "Stop copying at time t", "EOF"},
       {'i', "s", "mlf", "Write output labels to MLF mlf", "null"},
-      {'j', "i", "N", "Copy N file groups at a time on N threads (GraspHTK)", "1"},
       {'l', "s", "dir", "Write output label files to dir", "current"},
       {'m', "f", "t", "Widen label segments by t", "0"},
       {'n', "i|i", "i [j]", "Copy the i'th [to j'th] label", "off"},
@@ -55,7 +54,7 @@ int main(int argc, char** argv) {
       {'x', "s|i", "s [n]", "Copy [the n'th] label named s", "off"},
       standard_option('F'), standard_option('G'), standard_option('I'),
       standard_option('L'), standard_option('O'), standard_option('P'),
-      standard_option('X'),
+      standard_option('X'), thread_option(),
   };
   spec.usage_notes =
       "\n Times are in 100ns units. Groups are \"src [+ src ...] tgt\"; -S gives them too.\n"
@@ -68,10 +67,10 @@ int main(int argc, char** argv) {
       " numeric). SOURCERATE = sample period in 100ns (default 100000 = 100 Hz).\n"
       " Waveforms: SOURCEFORMAT = WAV, NIST, TIMIT, NOHEAD, ALIEN (HEADERSIZE), FLAC, AIFF,\n"
       " OGG or SNDFILE, coded to TARGETKIND (e.g. MFCC_0_D_A) with TARGETRATE, WINDOWSIZE,\n"
-      " NUMCHANS, NUMCEPS, PREEMCOEF, ... as HTK; -j N codes N file groups at a time.\n";
+      " NUMCHANS, NUMCEPS, PREEMCOEF, ... as HTK; -N n (or NUMTHREADS) codes n file groups\n at a time.\n";
   return run_tool(argc, argv, spec, [](Args& a, Reporter& rep) {
     CopyOptions opt;
-    int threads = 1;
+    const int threads = thread_count(a, 256);
     opt.trace = static_cast<int>(a.config().int_or("HCOPY", "TRACE", 0));
     if (a.trace()) opt.trace = a.trace();
     opt.source_format = to_upper(a.config().string_or("HCOPY", "SOURCEFORMAT", ""));
@@ -81,7 +80,6 @@ int main(int argc, char** argv) {
         case 'a': opt.aux = static_cast<int>(int_value(o, 0, 1, 100000)) - 1; break;
         case 'e': opt.end = checked_time(o, -kMaxTime); opt.times_set = opt.chop = true; break;
         case 'i': opt.out_mlf = o.values[0]; opt.labels = true; break;
-        case 'j': threads = static_cast<int>(int_value(o, 0, 1, 256)); break;
         case 'l': opt.out_label_dir = o.values[0]; opt.labels = true; break;
         case 'm': opt.margin = checked_time(o, -kMaxTime); opt.chop = true; break;
         case 'n':

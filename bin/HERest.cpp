@@ -1,5 +1,5 @@
 // HERest: embedded Baum-Welch re-estimation of a set of HMMs (HTK 3.4.1
-// compatible), with HTK's parallel mode (-p) and, beyond HTK, threads (-j).
+// compatible), with HTK's parallel mode (-p) and, beyond HTK, threads (-N).
 #include <string>
 
 #include "hmmdefs/mmf/mmf.h"
@@ -16,7 +16,6 @@ ToolSpec herest_spec() {
           "HERest [options] hmmList dataFiles...",
           {{'c', "f", "f", "Mixture pruning threshold", "10.0"},
            {'d', "s", "s", "dir to find hmm definitions", "current"},
-           {'j', "i", "N", "threads for accumulation", "1"},
            {'m', "i", "N", "set min examples needed per model", "3"},
            {'o', "s", "s", "extension for new hmm files", "as src"},
            {'p', "i", "N", "set parallel mode to N", "off"},
@@ -28,9 +27,10 @@ ToolSpec herest_spec() {
            {'x', "s", "s", "extension for hmm files", "none"},
            standard_option('B'), standard_option('F'), standard_option('G'), standard_option('H'),
            standard_option('I'), standard_option('L'), standard_option('M'), standard_option('T'),
-           standard_option('X')},
+           standard_option('X'), thread_option()},
           2319,
-          "\n -j N (not in HTK) runs the accumulation on N threads; the models written are the same\n"
+          "\n -N n or NUMTHREADS = n (not in HTK) runs the accumulation on n threads; the models\n"
+          " written are the same\n"
           " bytes for any N, and -p N accumulator files merged with -p 0 give the same\n"
           " models as one run over all the data (the exact format of GraspHTK).\n"
           " With HEREST: ACCFORMAT = HTK the -p N files are HTK's (single precision,\n"
@@ -58,7 +58,7 @@ HERestJob herest_job(Args& a) {
   if (a.has('v')) opt.min_var = a.checked_real('v', 0.0, 10.0);
   if (a.has('w')) opt.mix_weight_floor = MINMIX * a.checked_real('w', 0.0, 10000.0);
   if (a.has('m')) opt.min_examples = static_cast<int>(a.checked_int('m', 0, 1000));
-  if (a.has('j')) job.threads = static_cast<int>(a.checked_int('j', 1, 1024));
+  job.threads = thread_count(a, 1024);
   if (a.has('p')) job.parallel = static_cast<int>(a.checked_int('p', 0, 500));
   job.binary = a.has('B') || cfg.bool_or("HEREST", "SAVEBINARY", MmfConfig::from_config(cfg).save_binary);
 

@@ -24,7 +24,7 @@ ToolSpec hvite_tool_spec() {
       {'d', "s", "s", "dir to find hmm definitions", "current"},
       {'f', "", "", "output full state alignment", "off"},
       {'i', "s", "s", "Output transcriptions to MLF s", "off"},
-      {'j', "i", "i", "decode files on i threads", "1"},
+      {'j', "i", "i", "Online MLLR adaptation every i utts (not supported)", "off"},
       {'l', "s", "s", "dir to store label files", "current"},
       {'m', "", "", "output model alignment", "off"},
       {'n', "i|f", "i [N]", "N-best recognition (using i tokens)", "off"},
@@ -40,6 +40,7 @@ ToolSpec hvite_tool_spec() {
       {'x', "s", "s", "extension for hmm files", "none"},
       {'y', "s", "s", "output label file extension", "rec"},
       {'z', "s", "s", "generate lattices with extension s", "off"},
+      thread_option(),
       {'R', "s", "s", "recognise a stream, format s", "off"},
       standard_option('F'),
       standard_option('G'),
@@ -51,11 +52,11 @@ ToolSpec hvite_tool_spec() {
       standard_option('X'),
   };
   spec.usage_notes =
-      "\n -j and -R are GraspHTK additions (HTK's -j is MLLR adaptation, not\n"
-      " supported). -j gives the same output as one thread, in the same\n"
-      " order. -R recognises a live stream: frames are read from stdin\n"
-      " (or a data file named after the HMM list) as HTK parameter data (htk)\n"
-      " or text rows (text); each word is printed as \"start end word score\"\n"
+      "\n -N and -R are GraspHTK additions. -N n (or the config variable\n"
+      " NUMTHREADS) decodes files on n threads, with the same output as one\n"
+      " thread, in the same order. -R recognises a live stream: frames are\n"
+      " read from stdin (or a data file named after the HMM list) as HTK\n"
+      " parameter data (htk) or text rows (text); each word is printed as \"start end word score\"\n"
       " as soon as every surviving token agrees on it, then \".\" at the end.\n"
       " -R cannot be combined with -n.\n"
       " -J is accepted as in HTK scripts; as in HTK, no input transform is\n"
@@ -73,7 +74,8 @@ HViteOptions hvite_options_from(const Args& a) {
   d.states = a.has('f');
   d.models = a.has('m');
   if (a.has('i')) o.out_mlf = a.str('i');
-  if (a.has('j')) o.threads = static_cast<int>(a.checked_int('j', 1, 256));
+  if (a.has('j')) raise(3230, "HVite: incremental adaptation (-j) is not supported");
+  o.threads = thread_count(a, 256);
   if (a.has('l')) o.lab_dir = a.str('l');
   if (a.has('n')) {
     o.n_toks = static_cast<int>(a.checked_int('n', 2, 1024));

@@ -21,7 +21,7 @@ struct HERestJob {
   std::string hmm_dir, hmm_ext;        // -d, -x
   std::vector<std::string> files;      // data files, or accumulator files with -p 0
   int parallel = -1;                   // -p N (-1: not parallel mode)
-  int threads = 1;                     // -j
+  int threads = 1;                     // -N or NUMTHREADS
   std::vector<std::string> mlfs;       // -I
   std::string label_dir, label_format;  // -L, -G
   std::optional<std::string> label_ext;  // -X

@@ -39,7 +39,7 @@ struct HViteOptions {
   std::vector<std::string> mmfs;  // -H
   std::string hmm_dir, hmm_ext;   // -d, -x
   std::string dict_file, hmm_list;
-  int threads = 1;                // -j
+  int threads = 1;                // -N or NUMTHREADS
   double beam_inc = 0.0, beam_lim = 1.0e10;  // -t f inc lim (alignment retries)
   bool force_out = false;         // HREC: FORCEOUT
   // -n i [N]: tokens per state and the number of transcriptions to write.

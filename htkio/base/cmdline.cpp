@@ -124,6 +124,18 @@ OptionSpec standard_option(char letter) {
   raise(5000, strf("standard_option: no standard option -%c", letter));
 }
 
+OptionSpec thread_option() {
+  return {'N', "i", "n", "Use n threads (GraspHTK)", "1"};
+}
+
+int thread_count(const Args& a, int max) {
+  if (a.has('N')) return static_cast<int>(a.checked_int('N', 1, max));
+  const long n = a.config().int_or(a.spec().name, "NUMTHREADS", 1);
+  if (n < 1 || n > max)
+    raise(5022, strf("thread_count: NUMTHREADS = %ld out of range [1..%d]", n, max));
+  return static_cast<int>(n);
+}
+
 bool Args::has(char l) const { return last(l) != nullptr; }
 
 std::vector<const OptionValue*> Args::all(char l) const {

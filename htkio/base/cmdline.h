@@ -42,6 +42,11 @@ struct ToolSpec {
 // them; these only give argument types and usage lines.
 OptionSpec standard_option(char letter);
 
+// GraspHTK's thread count, the same in every tool that runs threads
+// (HCopy, HERest, HVite): -N n (a letter no HTK tool uses), else the
+// config variable NUMTHREADS, else 1. The output is the same for any n.
+OptionSpec thread_option();
+
 // One parsed option occurrence.
 struct OptionValue {
   char letter;
@@ -93,6 +98,10 @@ class Args {
   int trace_ = 0;
   bool echo_ = false, version_ = false, show_config_ = false;
 };
+
+// The thread count thread_option() sets, or NUMTHREADS: 5022 outside
+// [1..max].
+int thread_count(const Args& a, int max);
 
 // Parses argv (argv[0] excluded). Reads -C configs (after $HCONFIG) and
 // -S scripts. Throws HtkError on unknown switches, missing or mistyped

@@ -10,7 +10,7 @@
 #   -n SHARDS  number of pieces the list is cut into (round robin)
 #   -P PROCS   processes run at once (default: SHARDS)
 #   everything else is passed to every HERest run unchanged (-C -I -H -t
-#   -m -u -v -w -s -B -j ...; -s and the model update happen in the merge).
+#   -m -u -v -w -s -B -N ...; -s and the model update happen in the merge).
 # HERest is taken from $HEREST, else from PATH.
 set -euo pipefail
 source "$(dirname "$0")/shard_lib.sh"

@@ -14,7 +14,7 @@
 #           failure name the failed shards and the logs to read.
 # Environment: HEREST (the HERest binary, default HERest on the nodes'
 # PATH), SBATCH_OPTS (extra sbatch options, split at white space, e.g.
-# "-p short --mem=2G"), THREADS (HERest -j per task, default 1; also
+# "-p short --mem=2G"), THREADS (HERest -N per task, default 1; also
 # --cpus-per-task). Paths must be visible from every node (a shared file
 # system); any characters in them are safe.
 set -euo pipefail

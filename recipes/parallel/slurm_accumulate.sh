@@ -8,7 +8,7 @@ shift 4
 i=$SLURM_ARRAY_TASK_ID
 exec > "$work/log.$i" 2>&1
 [ -s "$work/list.$i" ] || exit 0
-"$herest" "$@" -j "$threads" -p "$i" -S "$work/list.$i" -M "$work" "$list" && exit 0
+"$herest" "$@" -N "$threads" -p "$i" -S "$work/list.$i" -M "$work" "$list" && exit 0
 status=$?
 echo "$status" > "$work/failed.$i"
 scancel "$SLURM_ARRAY_JOB_ID"

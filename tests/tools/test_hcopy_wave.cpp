@@ -131,7 +131,7 @@ TEST(WaveGolden, HtkDemoByteForByte) {
   EXPECT_EQ(n, 10);
 }
 
-// -j N (GraspHTK): the groups after the first are coded on N threads; the
+// -N n (GraspHTK): the groups after the first are coded on N threads; the
 // files, the trace and the MLF are the same for any N, and a failing group
 // stops the run with the groups before it written and none after.
 TEST(WaveThreads, SameOutputForAnyThreadCount) {
@@ -148,7 +148,7 @@ TEST(WaveThreads, SameOutputForAnyThreadCount) {
   std::string first;
   for (int threads : {1, 2, 3}) {
     run("rm -rf o && mkdir o", d.path());
-    const RunResult r = run(tool("HCopy") + " -j " + std::to_string(threads) +
+    const RunResult r = run(tool("HCopy") + " -N " + std::to_string(threads) +
                                 " -T 3 -C cfg/mfcc_0_d_a.cfg -I in.mlf -i o/out.mlf" + groups,
                             d.path());
     ASSERT_EQ(r.status, 0) << r.err;
@@ -160,11 +160,11 @@ TEST(WaveThreads, SameOutputForAnyThreadCount) {
   EXPECT_EQ(slurp(d / "o/speech8k_0.mfc"), slurp(frontend("out/mfcc_0_d_a_8k.mfc")));
 
   run("rm -rf o && mkdir o", d.path());
-  const RunResult bad = run(tool("HCopy") + " -j 2 -C cfg/mfcc_0_d_a.cfg in/speech8k.wav o/a.mfc "
+  const RunResult bad = run(tool("HCopy") + " -N 2 -C cfg/mfcc_0_d_a.cfg in/speech8k.wav o/a.mfc "
                                 "in/truncated.wav o/b.mfc in/speech16k.wav o/c.mfc",
                             d.path());
   EXPECT_EQ(bad.status, 26) << bad.err;
   EXPECT_TRUE(fs::exists(d / "o/a.mfc"));
   EXPECT_FALSE(fs::exists(d / "o/b.mfc") || fs::exists(d / "o/c.mfc"));
-  EXPECT_EQ(run(tool("HCopy") + " -j 0 in/speech8k.wav o/x.wav", d.path()).status, 5022 % 256);
+  EXPECT_EQ(run(tool("HCopy") + " -N 0 in/speech8k.wav o/x.wav", d.path()).status, 5022 % 256);
 }

@@ -1,6 +1,6 @@
 // HERest against HTK 3.4.1's golden recipe: one iteration from hmm2 gives
 // hmm3 (models, stats, log prob), eight give hmm10 (and the per-iteration
-// log probs of herest_logprob.txt); -p shards and -j threads give the
+// log probs of herest_logprob.txt); -p shards and -N threads give the
 // same bytes as one run.
 #include <gtest/gtest.h>
 
@@ -147,14 +147,14 @@ TEST(HERestThreads, SameBytesForAnyThreadCount) {
   const std::string in = golden("htk/hmm2/hmmdefs");
   std::string out1;
   for (int j = 1; j <= 3; ++j) {
-    RunResult r = run(herest_cmd(in, "j" + std::to_string(j), "-j " + std::to_string(j)),
+    RunResult r = run(herest_cmd(in, "j" + std::to_string(j), "-N " + std::to_string(j)),
                       d.path());
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     std::string out = r.out;
     const std::string dir = "dir j" + std::to_string(j);
     out.replace(out.find(dir), dir.size(), "dir jN");
     if (j == 1) out1 = out;
-    else EXPECT_EQ(out, out1) << "trace output differs with -j " << j;
+    else EXPECT_EQ(out, out1) << "trace output differs with -N " << j;
   }
   EXPECT_EQ(slurp(d / "j2/hmmdefs"), slurp(d / "j1/hmmdefs"));
   EXPECT_EQ(slurp(d / "j3/hmmdefs"), slurp(d / "j1/hmmdefs"));

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "htkio/base/files.h"
 #include "tests/support/testing.h"
 
 using namespace ghtk::test;
@@ -164,14 +165,34 @@ TEST(HVite, LabelFilesInDirectoryWithExtension) {
 TEST(HVite, ThreadsGiveIdenticalOutputInOrder) {
   GraspDir d;
   RunResult one = d.recognise("-T 1 -f -i one.mlf");
-  RunResult two = d.recognise("-T 1 -f -j 2 -i two.mlf");
-  RunResult four = d.recognise("-T 1 -f -j 4 -i four.mlf");
+  RunResult two = d.recognise("-T 1 -f -N 2 -i two.mlf");
+  RunResult four = d.recognise("-T 1 -f -N 4 -i four.mlf");
   ASSERT_EQ(one.status, 0);
   ASSERT_EQ(two.status, 0);
   EXPECT_EQ(one.out, two.out);
   EXPECT_EQ(one.out, four.out);
   EXPECT_EQ(d.out("one.mlf"), d.out("two.mlf"));
   EXPECT_EQ(d.out("one.mlf"), d.out("four.mlf"));
+}
+
+// The thread count from the config (NUMTHREADS, global or HVITE:), with
+// HTK's range error; HTK's -j (incremental adaptation) is refused, never
+// read as a thread count.
+TEST(HVite, ThreadCountFromConfigAndHtkJRefused) {
+  GraspDir d;
+  spit(d.tmp / "threads.cfg", "HVITE: NUMTHREADS = 3\n");
+  spit(d.tmp / "zero.cfg", "NUMTHREADS = 0\n");
+  RunResult one = d.recognise("-i one.mlf");
+  RunResult three = d.recognise("-C threads.cfg -i three.mlf");
+  ASSERT_EQ(three.status, 0) << three.err;
+  EXPECT_EQ(d.out("one.mlf"), d.out("three.mlf"));
+  RunResult zero = d.recognise("-C zero.cfg -i zero.mlf");
+  EXPECT_EQ(zero.status, 5022 % 256);
+  EXPECT_NE(zero.err.find("NUMTHREADS = 0 out of range [1..256]"), std::string::npos) << zero.err;
+  RunResult j = d.recognise("-j 2 -i j.mlf");
+  EXPECT_EQ(j.status, 3230 % 256);
+  EXPECT_NE(j.err.find("incremental adaptation (-j) is not supported"), std::string::npos) << j.err;
+  EXPECT_FALSE(ghtk::file_exists(d.tmp / "j.mlf"));
 }
 
 TEST(HVite, TeeModelsPronunciationProbsAndOutputSymbolsAsHtk) {

@@ -236,7 +236,7 @@ TEST(HViteErrors, UnwritableOutputWithThreadsIsACleanError) {
   ErrDir d;
   spit(d.tmp / "test.scp", slurp(golden("htk/test.scp")));
   for (const char* threads : {"1", "2"}) {
-    RunResult r = d.recognise(std::string("-j ") + threads + " -n 4 5 -z lat -l nodir",
+    RunResult r = d.recognise(std::string("-N ") + threads + " -n 4 5 -z lat -l nodir",
                               d.tmp / "test.scp");
     EXPECT_EQ(r.status, 3211 % 256) << threads << r.err;
     EXPECT_NE(r.err.find("ERROR [+3211]  OpenOutput: Cannot create output file "

@@ -125,7 +125,7 @@ TEST(HViteNBest, ThreadsGiveIdenticalListsAndLattices) {
   NBestDir d;
   ASSERT_EQ(d.command(2).status, 0);
   run("mv out/lat one && mv out/lat.mlf one.mlf && mkdir out/lat", d.tmp.path());
-  RunResult r = d.command(2, "-j 2");
+  RunResult r = d.command(2, "-N 2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(d.out("lat.mlf"), slurp(d.tmp / "one.mlf"));
   for (const char* f : {"u1_test_001", "u1_test_002", "u1_test_003", "u2_test_001", "u2_test_002",
