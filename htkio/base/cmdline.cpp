@@ -341,7 +341,8 @@ int run_tool(int argc, char** argv, const ToolSpec& spec,
   const std::string program = argc > 0 ? argv[0] : spec.name;
   Reporter rep(program, stdout);
   try {
-    if (words.empty()) {
+    // No arguments: HTK's usage. --help (a word no HTK option can be) too.
+    if (words.empty() || (words.size() == 1 && words[0] == "--help")) {
       std::fputs(usage_text(spec).c_str(), stdout);
       return 0;
     }
