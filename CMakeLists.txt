@@ -13,7 +13,13 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
+# Tests, fuzz replays and benchmarks only when GraspHTK is the top project
+# (not as a subproject through add_subdirectory or FetchContent).
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" ghtk_top_level)
+option(GHTK_BUILD_TESTS "Build the tests, fuzz replays and benchmarks" ${ghtk_top_level})
+if(GHTK_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
 # Sanitizer builds (./run test-asan, ./run test-tsan): e.g.
 # -DGHTK_SANITIZE=address,undefined or -DGHTK_SANITIZE=thread.
 set(GHTK_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize= list)")
@@ -37,11 +43,16 @@ find_library(SNDFILE_LIBRARY sndfile REQUIRED)
 # made of every .cpp of the folder, so adding a module needs no edit here.
 # The dependencies listed are the rooms the folder's includes name: the
 # arrows of the architecture (README), pointing one way.
+# Each is also GraspHTK::ROOM, the name it has in the installed package.
+set(GHTK_ROOMS "")
 function(ghtk_room name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(ghtk_${name} STATIC ${sources})
-  target_include_directories(ghtk_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  add_library(GraspHTK::${name} ALIAS ghtk_${name})
+  set_target_properties(ghtk_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(ghtk_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   target_link_libraries(ghtk_${name} PUBLIC ${ARGN})
+  set(GHTK_ROOMS ${GHTK_ROOMS} ghtk_${name} PARENT_SCOPE)
 endfunction()
 
 # htkio: the base, then HTK's file formats.
@@ -86,6 +97,11 @@ foreach(src ${TOOL_SOURCES})
   list(APPEND TOOL_TARGETS ${tool})
 endforeach()
 
+include(cmake/install.cmake)
+if(NOT GHTK_BUILD_TESTS)
+  return()
+endif()
+
 # Benchmarks: bench/NAME.cpp, built but never run by the tests.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${BENCH_SOURCES})
@@ -107,6 +123,7 @@ target_link_libraries(testsupport PUBLIC ghtk_tools ghtk_grasp GTest::gtest)
 target_compile_definitions(testsupport PUBLIC
   GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/grasp"
   TOOL_DIR="${PROJECT_BINARY_DIR}/bin"
+  BUILD_DIR="${PROJECT_BINARY_DIR}"
   SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(src ${TEST_SOURCES})
   get_filename_component(t ${src} NAME_WE)
