@@ -64,14 +64,17 @@ std::string tables_text(const Report& r) {
   if (!r.multi_user.empty()) t += accuracy_table_text(kTable3, r.multi_user) + "\n";
   if (!r.segmentation.empty()) {
     t += std::string(kTableSeg) + "\n";
-    t += strf("  %-28s %9s %9s %10s %10s %10s\n", "features", "word acc", "frame acc",
-              "start err", "end err", "separated");
+    t += strf("  %-28s %9s %9s %15s %15s %10s %9s\n", "features", "word acc", "frame acc",
+              "start: mean |.|", "end: mean |.|", "separated", "gap GARB");
     for (const SegmentationRow& s : r.segmentation)
-      t += strf("  %-28s %8.2f%% %8.2f%% %7.0f ms %7.0f ms %9.1f%%\n", s.name.c_str(),
-                s.words.accuracy, s.seg.frame_accuracy(), s.seg.start_error_ms(),
-                s.seg.end_error_ms(), s.seg.separated_percent());
-    t += "  (start/end err: mean absolute grasp boundary error; separated: grasp-release\n"
-         "   groups whose following silence is recognised as silence)\n";
+      t += strf("  %-28s %8.2f%% %8.2f%% %+5.0f %4.0f ms %+5.0f %4.0f ms %9.1f%% %8.1f%%\n",
+                s.name.c_str(), s.words.accuracy, s.seg.frame_accuracy(),
+                s.seg.start_offset_ms(), s.seg.start_error_ms(), s.seg.end_offset_ms(),
+                s.seg.end_error_ms(), s.seg.separated_percent(), s.seg.gap_garbage_percent());
+    t += "  (start/end: recognised minus reference grasp boundary, mean (negative: too\n"
+         "   soon) and mean absolute; separated: grasp-release groups whose following\n"
+         "   silence is recognised as silence; gap GARB: share of the silences between\n"
+         "   groups recognised as garbage)\n";
   }
   return t;
 }
@@ -94,17 +97,20 @@ std::string report_html(const Report& r) {
   if (!r.multi_user.empty()) h += accuracy_table_html(kTable3, r.multi_user);
   if (!r.segmentation.empty()) {
     h += "<h2>" + xml_escape(kTableSeg) + "</h2>\n<table>\n<tr><th>features</th><th>word accuracy</th>"
-         "<th>frame labelling accuracy</th><th>grasp-start error</th><th>grasp-end error</th>"
-         "<th>groups separated by silence</th></tr>\n";
+         "<th>frame labelling accuracy</th><th>grasp start: mean</th><th>mean |.|</th>"
+         "<th>grasp end: mean</th><th>mean |.|</th><th>groups separated by silence</th>"
+         "<th>gaps recognised as garbage</th></tr>\n";
     for (const SegmentationRow& s : r.segmentation)
-      h += strf("<tr><td>%s</td><td>%.2f %%</td><td>%.2f %%</td><td>%.0f ms</td><td>%.0f ms</td>"
-                "<td>%.1f %%</td></tr>\n",
+      h += strf("<tr><td>%s</td><td>%.2f %%</td><td>%.2f %%</td><td>%+.0f ms</td><td>%.0f ms</td>"
+                "<td>%+.0f ms</td><td>%.0f ms</td><td>%.1f %%</td><td>%.1f %%</td></tr>\n",
                 xml_escape(s.name).c_str(), s.words.accuracy, s.seg.frame_accuracy(),
-                s.seg.start_error_ms(), s.seg.end_error_ms(), s.seg.separated_percent());
-    h += "</table>\n<p>Boundary errors: mean absolute difference between the start (end) of each "
-         "reference grasp and of the recognised grasp overlapping it most. Separated: share of "
-         "reference grasp-release groups whose following silence is at least half recognised as "
-         "silence.</p>\n";
+                s.seg.start_offset_ms(), s.seg.start_error_ms(), s.seg.end_offset_ms(),
+                s.seg.end_error_ms(), s.seg.separated_percent(), s.seg.gap_garbage_percent());
+    h += "</table>\n<p>Boundary errors: the start (end) of the recognised grasp overlapping a "
+         "reference grasp most minus the reference's, as a mean (negative: too soon) and as a "
+         "mean absolute difference. Separated: share of reference grasp-release groups whose "
+         "following silence is at least half recognised as silence. Gaps recognised as garbage: "
+         "share of the frames of the silences between groups recognised as GARB.</p>\n";
   }
   for (const auto& [caption, svg] : r.figures)
     h += "<figure>\n" + svg + "<figcaption>" + xml_escape(caption) + "</figcaption>\n</figure>\n";

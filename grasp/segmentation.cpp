@@ -32,14 +32,21 @@ void SegmentationScore::add(const SegmentationScore& o) {
   grasps_matched += o.grasps_matched;
   start_error += o.start_error;
   end_error += o.end_error;
+  start_offset += o.start_offset;
+  end_offset += o.end_offset;
   groups += o.groups;
   groups_separated += o.groups_separated;
+  gap_frames += o.gap_frames;
+  gap_garbage += o.gap_garbage;
 }
 
 double SegmentationScore::frame_accuracy() const { return 100.0 * ratio(frames_correct, frames); }
 double SegmentationScore::start_error_ms() const { return kMsPerFrame * ratio(start_error, grasps_matched); }
 double SegmentationScore::end_error_ms() const { return kMsPerFrame * ratio(end_error, grasps_matched); }
+double SegmentationScore::start_offset_ms() const { return kMsPerFrame * ratio(start_offset, grasps_matched); }
+double SegmentationScore::end_offset_ms() const { return kMsPerFrame * ratio(end_offset, grasps_matched); }
 double SegmentationScore::separated_percent() const { return 100.0 * ratio(groups_separated, groups); }
+double SegmentationScore::gap_garbage_percent() const { return 100.0 * ratio(gap_garbage, gap_frames); }
 
 SegmentationScore score_segmentation(const std::vector<Segment>& ref,
                                      const std::vector<Segment>& rec) {
@@ -53,6 +60,11 @@ SegmentationScore score_segmentation(const std::vector<Segment>& ref,
     for (size_t k = j; k < rec.size() && rec[k].start < r.end; ++k)
       if (rec[k].label == r.label) s.frames_correct += overlap(r, rec[k]);
   }
+  for (size_t i = 1; i + 1 < ref.size(); ++i)
+    if (kind_of(ref[i].label) == LabelKind::Silence) {
+      s.gap_frames += ref[i].end - ref[i].start;
+      s.gap_garbage += covered(ref[i], rec, LabelKind::Garbage);
+    }
   for (size_t i = 0; i < ref.size(); ++i) {
     if (kind_of(ref[i].label) != LabelKind::Grasp) continue;
     ++s.grasps;
@@ -65,6 +77,8 @@ SegmentationScore score_segmentation(const std::vector<Segment>& ref,
       }
     if (best) {
       ++s.grasps_matched;
+      s.start_offset += best->start - ref[i].start;
+      s.end_offset += best->end - ref[i].end;
       s.start_error += std::abs(best->start - ref[i].start);
       s.end_error += std::abs(best->end - ref[i].end);
     }

@@ -59,8 +59,11 @@ TEST(GReportMetrics, HandMadeSegmentation) {
   EXPECT_EQ(s.grasps_matched, 1);  // any grasp class counts for the boundaries
   EXPECT_DOUBLE_EQ(s.start_error_ms(), 20.0);
   EXPECT_DOUBLE_EQ(s.end_error_ms(), 20.0);
+  EXPECT_DOUBLE_EQ(s.start_offset_ms(), 20.0);  // starts 2 frames late
+  EXPECT_DOUBLE_EQ(s.end_offset_ms(), -20.0);   // ends 2 frames early
   EXPECT_EQ(s.groups, 1);
   EXPECT_EQ(s.groups_separated, 1);
+  EXPECT_EQ(s.gap_frames, 0);  // the first and last silences are no gaps
 }
 
 TEST(GReportMetrics, MergedGroupsAndMissedGrasps) {
@@ -75,9 +78,13 @@ TEST(GReportMetrics, MergedGroupsAndMissedGrasps) {
   EXPECT_EQ(s.grasps_matched, 1);
   EXPECT_DOUBLE_EQ(s.start_error_ms(), 0.0);
   EXPECT_DOUBLE_EQ(s.end_error_ms(), 40.0);
+  EXPECT_DOUBLE_EQ(s.end_offset_ms(), 40.0);
   EXPECT_EQ(s.groups, 2);
   EXPECT_EQ(s.groups_separated, 1);
   EXPECT_DOUBLE_EQ(s.separated_percent(), 50.0);
+  // The gap between the groups (frames 40-50): 8 of its 10 frames garbage.
+  EXPECT_EQ(s.gap_frames, 10);
+  EXPECT_DOUBLE_EQ(s.gap_garbage_percent(), 80.0);
   EXPECT_EQ(s.frames_correct, 10 + 20 + 6 + 2 + 0 + 0 + 10);
   SegmentationScore t = s;
   t.add(s);
