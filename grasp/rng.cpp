@@ -52,4 +52,9 @@ double Rng::normal() {
   return r * std::cos(2.0 * M_PI * u2);
 }
 
+double Rng::wander(double x, double sd, double frames) {
+  double a = std::exp(-1.0 / frames);
+  return a * x + std::sqrt(1.0 - a * a) * normal(0.0, sd);
+}
+
 }  // namespace ghtk::grasp

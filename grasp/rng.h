@@ -23,6 +23,9 @@ class Rng {
   double normal();
   double normal(double mean, double sd) { return mean + sd * normal(); }
   bool chance(double p) { return uniform() < p; }
+  // One step of a slow random wander (first-order autoregressive) of
+  // standard deviation sd and time constant `frames`: the next value after x.
+  double wander(double x, double sd, double frames);
 
  private:
   uint64_t s_[4];

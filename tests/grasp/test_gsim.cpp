@@ -166,11 +166,13 @@ TEST(GSim, VariabilityZeroGivesTheTaxonomysNoiseFreeHand) {
   SimOptions o = small(2);
   o.variability = 0.0;
   for (const Capture& c : simulate_corpus(o)) {
-    // The opening silence is at rest (its last frames already hold the
-    // slow start of the first reach, which the annotation leaves in it).
+    // The opening silence is at rest, read to within the glove's 8-bit
+    // quantisation (2.2 rad / 255: half a step is 0.0043 rad); the
+    // abduction sensors also bend with the fingers (cross-coupling), so
+    // only the flexions and the palm arch read the posture itself.
     for (int t = 0; t < 15; ++t)
       for (int j = 0; j < kAngles; ++j)
-        ASSERT_FLOAT_EQ(c.frames[t][j], static_cast<float>(rest_posture()[j])) << c.name << " " << t;
+        if (j < kAbdThumbIndex || j > kAbdRingLittle) ASSERT_NEAR(c.frames[t][j], rest_posture()[j], 0.0044) << c.name << " " << t;
   }
   o.variability = -1.0;
   EXPECT_EQ(test::expect_htk_error([&] { simulate_corpus(o); }).code(), 5020);
