@@ -14,6 +14,8 @@
 #   --quick           few demonstrations and HERest iterations (CI)
 #   --out DIR         working and output directory [build/grasp]
 #   --seed N          simulator seed [1]
+#   --seeds N         run the whole experiment for seeds SEED .. SEED+N-1 (each in
+#                     OUT/seedK) and print every table cell as mean +- sd
 #   --demos N         demonstrations per user and set [28: 112 + 112 in all]
 #   --iterations N    HERest iterations [8]
 #   --corpus DIR      use these recordings instead of simulating: DIR/csv/*.csv,
@@ -30,20 +32,22 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
 TOOLS=${TOOLS:-$root/build/bin}
 out=$root/build/grasp
-seed=1 demos=28 iters=8 jobs=2 corpus="" src="" features=$here grammar=$root/grammars
+seed=1 seeds=0 demos=28 iters=8 jobs=2 corpus="" src="" features=$here grammar=$root/grammars
+pass=()  # the options each run of --seeds is given
 
 die() { echo "run.sh: $*" >&2; exit 1; }
 while [ $# -gt 0 ]; do
   case $1 in
-    --quick) demos=7 iters=3 ;;
+    --quick) demos=7 iters=3 pass+=("$1") ;;
     --out) out=${2:?--out needs a directory}; shift ;;
     --seed) seed=${2:?--seed needs a number}; shift ;;
-    --demos) demos=${2:?--demos needs a number}; shift ;;
-    --iterations) iters=${2:?--iterations needs a number}; shift ;;
+    --seeds) seeds=${2:?--seeds needs a number}; shift ;;
+    --demos) demos=${2:?--demos needs a number}; pass+=("$1" "$2"); shift ;;
+    --iterations) iters=${2:?--iterations needs a number}; pass+=("$1" "$2"); shift ;;
     --corpus) corpus=$(cd "${2:?--corpus needs a directory}" && pwd); shift ;;
     --features) features=$(cd "${2:?--features needs a directory}" && pwd); shift ;;
     --grammar) grammar=$(cd "${2:?--grammar needs a directory}" && pwd); shift ;;
-    --jobs) jobs=${2:?--jobs needs a number}; shift ;;
+    --jobs) jobs=${2:?--jobs needs a number}; pass+=("$1" "$2"); shift ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option $1 (try --help)" ;;
   esac
@@ -60,6 +64,20 @@ for s in 33 32 16; do [ -f "$features/feat$s.cfg" ] || die "$features/feat$s.cfg
 
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
+
+# --seeds N: the experiment once per seed, then each figure as mean +- sd.
+if [ "$seeds" -gt 0 ]; then
+  [ -z "$corpus" ] || die "--seeds simulates its corpora: not with --corpus"
+  dirs=()
+  for k in $(seq "$seed" $((seed + seeds - 1))); do
+    echo "=== seed $k"
+    "$0" "${pass[@]}" --features "$features" --grammar "$grammar" --seed "$k" --out "$out/seed$k" |
+      sed -n '/^Table 2/,/^$/p; /^Table 3/,/^$/p'
+    dirs+=("$out/seed$k")
+  done
+  "$here/seeds_summary.sh" "${dirs[@]}"
+  exit 0
+fi
 cd "$out"
 mkdir -p logs
 export TOOLS out
