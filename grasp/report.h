@@ -29,11 +29,21 @@ struct SegmentationRow {
   SegmentationScore seg;
 };
 
+// The word lattices of a test set: how many, and their sizes.
+struct LatticeSummary {
+  int lattices = 0;
+  long long nodes = 0, arcs = 0;  // summed over the lattices
+};
+
 struct Report {
+  std::vector<std::pair<std::string, std::string>> run;  // what was run: seed, demonstrations, ...
   std::vector<AccuracyRow> single_user;  // Table 2
   std::vector<AccuracyRow> multi_user;   // Table 3 (the total row last, if any)
   std::vector<SegmentationRow> segmentation;
-  std::vector<std::pair<std::string, std::string>> figures;  // caption, SVG text
+  std::optional<AccuracyRow> nbest;      // best of the N-best lists (HResults -d N)
+  std::optional<LatticeSummary> lattices;
+  std::vector<std::pair<std::string, std::string>> demonstrations;  // caption, SVG (a gallery)
+  std::vector<std::pair<std::string, std::string>> figures;         // caption, SVG text
 };
 
 // Attaches the paper's figures to rows given in user order (the total row,
@@ -43,7 +53,9 @@ void attach_paper_figures(std::vector<AccuracyRow>& rows, const std::vector<doub
 
 // Plain-text tables as the recipe prints them.
 std::string tables_text(const Report& r);
-// The whole report page: tables, then the figures inline.
+// The whole report page: what was run, the tables (with the difference to
+// the paper), N-best and lattice results, the demonstrations (a chooser
+// showing one at a time), then the other figures inline.
 std::string report_html(const Report& r);
 
 }  // namespace ghtk::grasp

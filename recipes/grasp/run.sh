@@ -244,7 +244,19 @@ report+=(-s "$(dims_of 33): angles + tactile + max" multi33/rec.mlf multi33/resu
 report+=(-s "$(dims_of 32): angles + tactile" multi32/rec.mlf multi32/results.txt)
 report+=(-s "$(dims_of 16): angles only" multi16/rec.mlf multi16/results.txt)
 report+=(-c multi33/results_conf.txt)
-for f in $(sed -n '1p;$p' feat33/test.scp); do report+=(-f "$(basename "$f" .usr)"); done
+# The first and last test demonstrations of each user, drawn with their
+# traces when the 33-feature set is the paper's.
+for u in $users; do
+  for f in $(sed -n '1p;$p' "feat33/test_$u.scp" | sort -u); do report+=(-f "$(basename "$f" .usr)"); done
+done
+[ "$(dims_of 33)" -eq 33 ] && report+=(-F feat33)
+report+=(-n "multi-user, 33 features, best of 5 (HResults -d 5)" logs/multi33.hresults_nbest.log)
+report+=(-l multi33/lattices)
+version=$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)
+report+=(-i "corpus=${corpus}" -i "seed=$([ -n "$src" ] && echo "- (recorded corpus)" || echo "$seed")")
+report+=(-i "demonstrations=$(wc -l <"$corpus/train.scp") training, $(wc -l <"$corpus/test.scp") test")
+report+=(-i "HERest iterations=$iters" -i "GraspHTK version=$version" -i "tools=$TOOLS")
+report+=(-i "date=$(date -u '+%Y-%m-%d %H:%M UTC')")
 progress "GReport: tables, figures and the HTML report"
 step greport GReport -o report "${report[@]}" "$ref"
 cat logs/greport.log

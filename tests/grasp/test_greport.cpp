@@ -7,6 +7,7 @@
 #include "grasp/mlf_scoring.h"
 #include "grasp/report.h"
 #include "grasp/results_text.h"
+#include "grasp/segment_errors.h"
 #include "grasp/segmentation.h"
 #include "htkio/base/error.h"
 #include "tests/support/testing.h"
@@ -93,6 +94,21 @@ TEST(GReportMetrics, MergedGroupsAndMissedGrasps) {
   EXPECT_DOUBLE_EQ(SegmentationScore{}.frame_accuracy(), 0.0);  // empty: no division by zero
 }
 
+TEST(GReportMetrics, ErrorMarksOfAHandMadeSegmentation) {
+  auto ref = segs({{0, 10, "SIL"}, {10, 30, "Tip"}, {30, 40, "REL"}, {40, 50, "SIL"}});
+  auto rec = segs({{0, 12, "SIL"}, {12, 30, "Lat"}, {30, 36, "REL"}, {36, 38, "GARB"}, {38, 50, "SIL"}});
+  auto m = error_marks(ref, rec);
+  ASSERT_EQ(m.size(), 4u);
+  // The first silence runs 2 frames into the grasp; Lat stands for Tip; the
+  // garbage lies inside a release that is recognised; the last silence
+  // begins 2 frames early.
+  EXPECT_EQ(m[0].start, 10); EXPECT_EQ(m[0].end, 12); EXPECT_EQ(m[0].kind, ErrorKind::Bound);
+  EXPECT_EQ(m[1].start, 12); EXPECT_EQ(m[1].end, 30); EXPECT_EQ(m[1].kind, ErrorKind::WrongLabel);
+  EXPECT_EQ(m[2].start, 36); EXPECT_EQ(m[2].end, 38); EXPECT_EQ(m[2].kind, ErrorKind::Insertion);
+  EXPECT_EQ(m[3].start, 38); EXPECT_EQ(m[3].end, 40); EXPECT_EQ(m[3].kind, ErrorKind::Bound);
+  EXPECT_TRUE(error_marks(ref, ref).empty());
+}
+
 TEST(GReportMetrics, LabelTimesToFrames) {
   LabelList l;
   l.labels = {{0, 2600000, "SIL", {}, {}, {}}, {2600000, 9400000, "GARB", {}, {}, {}}};
@@ -143,21 +159,38 @@ TEST(GReportFigures, SvgAreWellFormedAndCarryTheNames) {
   std::vector<SegmentationBar> bars = {
       {"reference", segs({{0, 50, "SIL"}, {50, 150, "PoS"}, {150, 190, "REL"}, {190, 240, "GARB"}})},
       {"16: angles & <only>", segs({{0, 60, "SIL"}, {60, 150, "Lat"}, {150, 240, "REL"}})}};
-  std::string svg = segmentation_svg("Fig. 7", bars), why;
+  // Traces: 16 angles, 16 tactile sensors and their maximum, one polyline each.
+  DemoTraces traces;
+  for (int f = 0; f < 240; ++f) {
+    traces.angles.push_back(std::vector<float>(16, 0.5f));
+    traces.tactile.push_back(std::vector<float>(16, f >= 50 && f < 150 ? 20.0f : 0.0f));
+    traces.maximum.push_back(traces.tactile.back()[0]);
+  }
+  std::string svg = segmentation_svg("Fig. 7", bars, &traces), why;
   EXPECT_TRUE(well_formed(svg, &why)) << why;
   EXPECT_NE(svg.find(">PoS</text>"), std::string::npos);
   EXPECT_NE(svg.find(">Lat</text>"), std::string::npos);
   EXPECT_NE(svg.find("16: angles &amp; &lt;only&gt;"), std::string::npos);
   EXPECT_NE(svg.find("fill=\"#d62020\""), std::string::npos);  // grasp red
   EXPECT_NE(svg.find("fill=\"#000000\""), std::string::npos);  // silence black
+  size_t lines = 0;
+  for (size_t at = 0; (at = svg.find("<polyline", at)) != std::string::npos; ++at) ++lines;
+  EXPECT_EQ(lines, 33u);
+  EXPECT_NE(svg.find("fill=\"#e0119d\""), std::string::npos);  // Lat for PoS: a wrong label
+  EXPECT_TRUE(well_formed(segmentation_svg("no traces", bars, nullptr), &why)) << why;
 
   Confusion c = parse_confusion(test::slurp(test::golden("htk/results_conf.txt")), "conf");
   std::string heat = confusion_svg("Confusion", c);
   EXPECT_TRUE(well_formed(heat, &why)) << why;
-  // One cell per count, plus the Del column and the Ins row.
+  // One cell per count, plus the Del column and the Ins row, and the two
+  // five-step scales of the legend.
   size_t cells = 0;
   for (size_t at = 0; (at = heat.find("<rect x=", at)) != std::string::npos; ++at) ++cells;
-  EXPECT_EQ(cells, 15u * 9 + 8);
+  EXPECT_EQ(cells, 15u * 9 + 8 + 2 * 5);
+  // Errors on their own scale: the matrix's largest off-diagonal, Del or
+  // Ins count is drawn in full red.
+  EXPECT_NE(heat.find("fill=\"rgb(255,0,0)\""), std::string::npos);
+  EXPECT_NE(heat.find("errors (count)"), std::string::npos);
 }
 
 TEST(GReportFigures, TablesCarryOursAndThePapers) {
@@ -170,10 +203,10 @@ TEST(GReportFigures, TablesCarryOursAndThePapers) {
   EXPECT_DOUBLE_EQ(*r.single_user[1].paper, 88.7);
   EXPECT_DOUBLE_EQ(*r.multi_user[1].paper, 90.9);
   std::string text = tables_text(r);
-  EXPECT_NE(text.find("84.25%   92.2%"), std::string::npos) << text;
+  EXPECT_NE(text.find("84.25%   92.2%  -7.95"), std::string::npos) << text;
   std::string html = report_html(r), why;
   EXPECT_TRUE(well_formed(html, &why)) << why;
-  EXPECT_NE(html.find("<td>92.2 %</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>92.2 %</td><td>-7.95</td>"), std::string::npos);
   EXPECT_NE(html.find("<td>90.9 %</td>"), std::string::npos);
 }
 
@@ -182,7 +215,8 @@ TEST(GReportTool, WritesReportFromGoldenRun) {
   std::string g = test::golden("htk/");
   auto r = test::run(test::tool("GReport") + " -o rep -s '33 dims' " + g + "rec.mlf " + g +
                          "results.txt -m u1 " + g + "results.txt -M " + g + "results.txt -c " + g +
-                         "results_conf.txt -f u1_test_001 " + test::golden("corpus/ref.mlf"),
+                         "results_conf.txt -f u1_test_001 -i seed=7 -n 'best of 5' " + g +
+                         "results.txt " + test::golden("corpus/ref.mlf"),
                      dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("Table 3"), std::string::npos) << r.out;
@@ -191,7 +225,9 @@ TEST(GReportTool, WritesReportFromGoldenRun) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   std::string html = test::slurp(dir / "rep/report.html"), why;
   EXPECT_TRUE(well_formed(html, &why)) << why;
-  EXPECT_NE(html.find("Segmentation of test demonstration u1_test_001"), std::string::npos);
+  EXPECT_NE(html.find("Test demonstration u1_test_001"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>seed</td><td>7</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("best of 5: word accuracy 69.57 %"), std::string::npos);
 
   // A demonstration that no system recognised: error, and no report written.
   r = test::run(test::tool("GReport") + " -o bad -s x " + g + "rec.mlf " + g +
