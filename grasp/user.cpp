@@ -16,18 +16,18 @@ bool is_abduction(int j) { return j >= kAbdThumbIndex && j <= kAbdRingLittle; }
 
 // How differently two people hold the same object beyond what their hand
 // sizes explain (rad, per joint and grasp class).
-constexpr double kStyleSpread = 0.07;
+constexpr double kStyleSpread = 0.12;
 // How differently two people relax their hands (rad, per joint).
-constexpr double kRestSpread = 0.03;
+constexpr double kRestSpread = 0.05;
 // Spread of a person's habit of making a secondary contact of a grasp.
-constexpr double kHabitSpread = 0.2;
+constexpr double kHabitSpread = 0.25;
 }  // namespace
 
 const UserTraits& user_traits(int user) {
   // hand length, joint range, speed, consistency, rest curl, fidgets/s, grip force
   static const UserTraits traits[] = {
-      {18.8, 1.00, 1.00, 0.045, 0.00, 0.15, 1.00},  // fits the glove, calm and careful
-      {19.6, 0.95, 0.85, 0.065, 0.04, 0.35, 0.90},  // slower, a little less careful
+      {18.8, 1.00, 0.85, 0.045, 0.00, 0.15, 1.00},  // fits the glove, calm, careful and deliberate
+      {19.6, 0.95, 1.00, 0.070, 0.04, 0.35, 0.90},  // a little less careful
       {17.6, 1.05, 1.20, 0.065, -0.03, 0.60, 1.10}, // small hand, fast and restless
       {20.8, 0.90, 0.95, 0.050, 0.06, 0.35, 1.25},  // large hand, careful, strong grip
   };
@@ -60,8 +60,15 @@ UserModel make_user(uint64_t seed, int user, double variability) {
     for (const Contact& c : g.contacts) {
       // Contacts every grasp of the class needs stay; the others depend on
       // the person.
-      double h = c.reliability >= 0.9 ? c.reliability : c.reliability + rng.normal(0.0, kHabitSpread * v);
-      habit.push_back(std::clamp(h, 0.05, 0.98));
+      double h = c.reliability;
+      if (h < 0.9) {
+        // A person tends to hold an object the same way each time: the
+        // habit leans towards always or never more than the population's
+        // share does.
+        h = std::clamp(h + rng.normal(0.0, kHabitSpread * v), 0.05, 0.95);
+        h = h * h / (h * h + (1.0 - h) * (1.0 - h));
+      }
+      habit.push_back(std::clamp(h, 0.02, 0.98));
     }
     u.contact_habit.push_back(habit);
   }

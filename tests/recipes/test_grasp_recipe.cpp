@@ -25,9 +25,9 @@ TEST(Recipe, QuickRunReachesStatedAccuracy) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
   // Stated accuracy of the reduced run (7 + 7 demonstrations per user, so
   // one training example per grasp and user; 3 HERest iterations): the
-  // multi-user 33-dim system reaches at least 72 % word accuracy (80.0 %
-  // measured), the 16-dim one at least 60 % (70.7 %), each single-user
-  // system, trained on one example per grasp, at least 30 % (44-71 %).
+  // multi-user 33-dim system reaches at least 72 % word accuracy (76.1 %
+  // measured), the 16-dim one at least 60 % (75.2 %), each single-user
+  // system, trained on one example per grasp, at least 30 % (62-72 %).
   EXPECT_GE(word_accuracy(dir / "run/multi33/results.txt"), 72.0);
   EXPECT_GE(word_accuracy(dir / "run/multi16/results.txt"), 60.0);
   for (const char* u : {"u1", "u2", "u3", "u4"})
