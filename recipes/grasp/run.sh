@@ -253,7 +253,7 @@ done
 report+=(-n "multi-user, 33 features, best of 5 (HResults -d 5)" logs/multi33.hresults_nbest.log)
 report+=(-l multi33/lattices)
 version=$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)
-report+=(-i "corpus=${corpus}" -i "seed=$([ -n "$src" ] && echo "- (recorded corpus)" || echo "$seed")")
+if [ -n "$src" ]; then report+=(-i "corpus=$corpus"); else report+=(-i "corpus=simulated by GSim" -i "seed=$seed"); fi
 report+=(-i "demonstrations=$(wc -l <"$corpus/train.scp") training, $(wc -l <"$corpus/test.scp") test")
 report+=(-i "HERest iterations=$iters" -i "GraspHTK version=$version" -i "tools=$TOOLS")
 report+=(-i "date=$(date -u '+%Y-%m-%d %H:%M UTC')")
