@@ -171,8 +171,10 @@ TEST(GSim, VariabilityZeroGivesTheTaxonomysNoiseFreeHand) {
     // abduction sensors also bend with the fingers (cross-coupling), so
     // only the flexions and the palm arch read the posture itself.
     for (int t = 0; t < 15; ++t)
-      for (int j = 0; j < kAngles; ++j)
-        if (j < kAbdThumbIndex || j > kAbdRingLittle) ASSERT_NEAR(c.frames[t][j], rest_posture()[j], 0.0044) << c.name << " " << t;
+      for (int j = 0; j < kAngles; ++j) {
+        if (j >= kAbdThumbIndex && j <= kAbdRingLittle) continue;
+        ASSERT_NEAR(c.frames[t][j], rest_posture()[j], 0.0044) << c.name << " " << t;
+      }
   }
   o.variability = -1.0;
   EXPECT_EQ(test::expect_htk_error([&] { simulate_corpus(o); }).code(), 5020);
