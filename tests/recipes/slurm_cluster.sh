@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A private one-node Slurm cluster for the recipe tests, without systemd:
-# munged, slurmctld -D and slurmd -D, all state under DIR.
+# munged, slurmctld -D and slurmd -D, all state under DIR, the node at
+# 127.0.0.1 so that no name lookup is needed.
 #   slurm_cluster.sh start DIR   prints the slurm.conf path once the node is idle
 #   slurm_cluster.sh stop DIR
 set -euo pipefail
@@ -24,7 +25,7 @@ node=$(hostname -s)
 user=$(id -un)
 cat > "$dir/slurm.conf" <<CONF
 ClusterName=ghtktest
-SlurmctldHost=$node
+SlurmctldHost=$node(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=$user
@@ -46,7 +47,7 @@ SlurmctldPidFile=$dir/slurmctld.pid
 SlurmdPidFile=$dir/slurmd.pid
 SlurmctldLogFile=$dir/slurmctld.log
 SlurmdLogFile=$dir/slurmd.log
-NodeName=$node CPUs=$(nproc) State=UNKNOWN
+NodeName=$node NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$dir/slurm.conf
