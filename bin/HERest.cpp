@@ -14,18 +14,23 @@ namespace {
 ToolSpec herest_spec() {
   return {"HERest",
           "HERest [options] hmmList dataFiles...",
-          {{'c', "f", "f", "Mixture pruning threshold", "10.0"},
+          {{'a', "", "", "Use an input linear transform", "off"},
+           {'c', "f", "f", "Mixture pruning threshold", "10.0"},
            {'d', "s", "s", "dir to find hmm definitions", "current"},
+           {'h', "s", "s", "set output speaker name pattern", "*.%%%"},
            {'j', "i", "N", "threads for accumulation", "1"},
+           {'l', "i", "N", "set max files per speaker", "off"},
            {'m', "i", "N", "set min examples needed per model", "3"},
            {'o', "s", "s", "extension for new hmm files", "as src"},
            {'p', "i", "N", "set parallel mode to N", "off"},
+           {'r', "", "", "Enable Single Pass Training using two parameterisations", "off"},
            {'s', "s", "s", "print statistics to file s", "off"},
            {'t', "f|ff", "f [i l]", "set pruning to f [inc limit]", "inf"},
            {'u', "s", "tmvw", "update t)rans m)eans v)ars w)ghts", "tmvw"},
            {'v', "f", "f", "set minimum variance to f", "0.0"},
            {'w', "f", "f", "set mix weight floor to f*MINMIX", "0.0"},
            {'x', "s", "s", "extension for hmm files", "none"},
+           {'z', "s", "s", "Save all xforms to TMF file s", "TMF"},
            standard_option('B'), standard_option('F'), standard_option('G'), standard_option('H'),
            standard_option('I'), standard_option('L'), standard_option('M'), standard_option('T'),
            standard_option('X')},
@@ -34,7 +39,9 @@ ToolSpec herest_spec() {
           " bytes for any N, and -p N accumulator files merged with -p 0 give the same\n"
           " models as one run over all the data (the exact format of GraspHTK).\n"
           " With HEREST: ACCFORMAT = HTK the -p N files are HTK's (single precision,\n"
-          " HTRAIN: BINARYACCFORMAT as HTK); -p 0 reads both kinds.\n"};
+          " HTRAIN: BINARYACCFORMAT as HTK); -p 0 reads both kinds.\n"
+          " -r reads the data files in pairs: the first of each through the config channel\n"
+          " HPARM1 (alignment), the second through HPARM2 (the statistics).\n"};
 }
 
 HERestJob herest_job(Args& a) {
@@ -60,6 +67,12 @@ HERestJob herest_job(Args& a) {
   if (a.has('m')) opt.min_examples = static_cast<int>(a.checked_int('m', 0, 1000));
   if (a.has('j')) job.threads = static_cast<int>(a.checked_int('j', 1, 1024));
   if (a.has('p')) job.parallel = static_cast<int>(a.checked_int('p', 0, 500));
+  if (a.has('l')) a.checked_int('l', 0, 0100000);
+  // -h, -l and -z concern speakers and transforms: without adaptation HTK
+  // reads them and they change nothing. -a needs an input transform.
+  if (a.has('a'))
+    raise(2319, "HERest: input transforms (-a) need adaptation, which is not supported");
+  job.two_data_files = a.has('r');
   job.binary = a.has('B') || cfg.bool_or("HEREST", "SAVEBINARY", MmfConfig::from_config(cfg).save_binary);
 
   if (a.positional().empty()) raise(2319, "HERest: file name of vocabulary list expected");

@@ -25,7 +25,7 @@ void run_hcompv(const HCompVJob& job, Reporter& rep) {
   const int dim = hs.opts.vec_size;
   StreamStats stats(hs, hmm);
   SegmentSource src{job.config, job.labels, job.label};
-  DataCheck check{hs.opts.parm_kind, dim, job.model_file, 2050, true};
+  DataCheck check{hs.opts.parm_kind, dim, job.model_file, 2050, true, hs.opts.swidth};
   for (const std::string& f : job.data_files)
     visit_segments(
         f, src, check, [](const SegmentSpan&) { return true; },

@@ -4,17 +4,35 @@
 #include <memory>
 
 #include "hmmdefs/mmf/mmf.h"
+#include "htkio/base/error.h"
 #include "htkio/base/files.h"
 #include "htkio/base/ordered_parallel.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
+#include "htkio/parm/parm_obs.h"
 
 namespace ghtk {
 
+namespace {
+
+// A data file as the models see it: read and put in stream order.
+Observations model_observations(const std::string& file, const Config& cfg,
+                                const EmbeddedTrainer& trainer) {
+  Observations obs = read_observations(file, cfg);
+  to_stream_order(obs.data, obs.kind, trainer.flat().swidth);
+  return obs;
+}
+
+}  // namespace
+
 int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& files,
-                     const LabelStore& labels, const Config& cfg, int threads, Reporter& rep) {
+                     const LabelStore& labels, const Config& cfg, int threads, Reporter& rep,
+                     bool two_data_files) {
+  const size_t step = two_data_files ? 2 : 1, n = files.size() / step;
+  const Config align_cfg = two_data_files ? cfg.channel("HPARM1", "HPARM") : cfg;
+  const Config update_cfg = cfg.channel("HPARM2", "HPARM");
   std::vector<std::unique_ptr<EmbeddedTrainer::Workspace>> spaces;
-  for (int w = 0; w < worker_count(files.size(), threads); ++w)
+  for (int w = 0; w < worker_count(n, threads); ++w)
     spaces.push_back(trainer.make_workspace());
   struct Item {
     const std::string* file = nullptr;
@@ -25,13 +43,13 @@ int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& f
   };
   int skipped = 0;
   run_in_order<Item>(
-      files.size(), threads,
+      n, threads,
       // HTK's MLF search remembers where its last hit was, so transcriptions
       // are looked up in file order.
       [&](size_t i, Item& it) {
-        it.file = &files[i];
+        it.file = &files[i * step];
         try {
-          it.labels = labels.load_for(files[i]);
+          it.labels = labels.load_for(*it.file);
         } catch (...) {
           it.label_error = std::current_exception();
         }
@@ -50,8 +68,16 @@ int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& f
           it.skipped = true;
           return;
         }
-        const Observations obs = read_observations(file, cfg);
-        it.skipped = !trainer.accumulate(*spaces[w], models, obs, file, r);
+        const Observations obs = model_observations(file, align_cfg, trainer);
+        if (!two_data_files) {
+          it.skipped = !trainer.accumulate(*spaces[w], models, obs, file, r);
+          return;
+        }
+        const std::string& second = *(it.file + 1);
+        const Observations update = model_observations(second, update_cfg, trainer);
+        if (update.frames() != obs.frames())
+          raise(7326, "HFB: Paired training files must be same length for single pass retraining");
+        it.skipped = !trainer.accumulate(*spaces[w], models, obs, file, r, &update);
       },
       [&](Item& it) {
         rep.print(it.log);
@@ -103,6 +129,18 @@ void setup_labels(const HERestJob& job, const Config& cfg, LabelStore& labels) {
   if (job.label_ext) labels.set_label_ext(*job.label_ext);
 }
 
+// -r: the models are saved with the kind of the data they were updated
+// with: the second data files' (HPARM2's TARGETKIND, if set, when merging
+// -p 0).
+ParmKind update_kind(const HERestJob& job, const Config& cfg, ParmKind current) {
+  const Config c2 = cfg.channel("HPARM2", "HPARM");
+  if (job.parallel == 0) {
+    const auto k = c2.get_string("HPARM", "TARGETKIND");
+    return k ? kind_from_string(*k) : current;
+  }
+  return read_observations(job.files.at(1), c2).kind & ~ParmKind(HASCOMPX | HASCRCC);
+}
+
 }  // namespace
 
 void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
@@ -120,10 +158,14 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   } else {
     LabelStore labels;
     setup_labels(job, cfg, labels);
-    const int skipped = accumulate_files(trainer, job.files, labels, cfg, job.threads, r);
+    const bool pairs = job.two_data_files;
+    if (pairs && job.files.size() % 2 != 0)
+      raise(2319, "HERest: Must be even num of training files for single pass training");
+    const int skipped =
+        accumulate_files(trainer, job.files, labels, cfg, job.threads, r, pairs);
     if (skipped > 0)
       r.printf(" %d of %d utterances could not be aligned and were skipped\n", skipped,
-               static_cast<int>(job.files.size()));
+               static_cast<int>(job.files.size() / (pairs ? 2 : 1)));
   }
   if (job.parallel > 0) {
     write_file_atomic(join_path(job.out_dir, strf("HER%d.acc", job.parallel)), trainer.format_accs(),
@@ -132,6 +174,7 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   }
   if (!job.stats_file.empty()) write_file_atomic(job.stats_file, trainer.format_stats(), 2311);
   trainer.update(r);
+  if (job.two_data_files) hs.opts.parm_kind = update_kind(job, cfg, hs.opts.parm_kind);
   if (r.tracing(1))
     r.printf("Saving hmm's to dir %s\n", job.out_dir.empty() ? "Current" : job.out_dir.c_str());
   r.flush();

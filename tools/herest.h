@@ -20,6 +20,9 @@ struct HERestJob {
   std::vector<std::string> mmf_files;  // -H
   std::string hmm_dir, hmm_ext;        // -d, -x
   std::vector<std::string> files;      // data files, or accumulator files with -p 0
+  // -r: files are pairs, the first of each aligned (config channel
+  // HPARM1), the second accumulated (HPARM2); the models take its kind.
+  bool two_data_files = false;
   int parallel = -1;                   // -p N (-1: not parallel mode)
   int threads = 1;                     // -j
   std::vector<std::string> mlfs;       // -I
@@ -36,8 +39,9 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& rep);
 // The accumulation loop: every data file against its transcription from
 // labels, on `threads` threads, HTK's per-utterance trace lines in file
 // order. Utterances that cannot be aligned are warned about and skipped;
-// returns how many.
+// returns how many. With two_data_files, files are (align, update) pairs.
 int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& files,
-                     const LabelStore& labels, const Config& cfg, int threads, Reporter& rep);
+                     const LabelStore& labels, const Config& cfg, int threads, Reporter& rep,
+                     bool two_data_files = false);
 
 }  // namespace ghtk

@@ -6,6 +6,7 @@
 #include "htkio/base/ordered_parallel.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
+#include "htkio/parm/parm_obs.h"
 #include "htkio/slf/slf.h"
 #include "lattice/decoder/decode_labels.h"
 
@@ -181,6 +182,7 @@ Observations HVite::read_data(const std::string& file) const {
   if (obs.dim() != m.vec_size())
     raise(8571, strf("ProcessFile: data in %s has %d values per frame but the models expect %d",
                      file.c_str(), obs.dim(), m.vec_size()));
+  to_stream_order(obs.data, obs.kind, m.swidth());
   return obs;
 }
 

@@ -6,6 +6,7 @@
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
+#include "htkio/parm/parm_obs.h"
 
 namespace ghtk {
 
@@ -48,6 +49,7 @@ int visit_segments(const std::string& data_file, const SegmentSource& src,
     throw;
   }
   check_data(data_file, obs, check);
+  to_stream_order(obs.data, obs.kind, check.swidth);
   const int n = obs.frames();
   if (src.label.empty()) {
     SegmentSpan all{0, n - 1};
@@ -84,7 +86,8 @@ LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where,
 void load_job_segments(const TrainJob& job, const HmmSet& hs, int code, int min_len,
                        SegmentStore& store) {
   const SegmentSource src{job.config, job.labels, job.label};
-  const DataCheck check{hs.opts.parm_kind, hs.opts.vec_size, job.model_file, code, false};
+  const DataCheck check{hs.opts.parm_kind, hs.opts.vec_size, job.model_file, code, false,
+                        hs.opts.swidth};
   for (const std::string& f : job.data_files)
     visit_segments(
         f, src, check, [&](const SegmentSpan& sp) { return sp.length() >= min_len; },

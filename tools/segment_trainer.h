@@ -29,6 +29,7 @@ struct DataCheck {
   // HCompV checks the size before the kind and prints no kind names;
   // HInit and HRest check the kind first, "file[KIND]".
   bool hcompv_style = false;
+  std::vector<int> swidth;  // model's stream widths: frames are put in stream order
 };
 
 // A segment as located in a file: frames first..last inclusive.

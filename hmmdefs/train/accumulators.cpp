@@ -57,12 +57,12 @@ AccLayout AccLayout::build(fb::FlatSet& set) {
     set.trans[t].acc = static_cast<int>(l.block_off.size());
     l.trans_off.push_back(add(n + n * n));
   }
-  for (size_t s = 0; s < set.states.size(); ++s) {
-    set.states[s].acc = static_cast<int>(l.block_off.size());
-    l.state_off.push_back(add(1 + set.states[s].n_comp));
+  for (fb::FlatStream& st : set.streams) {
+    st.acc = static_cast<int>(l.block_off.size());
+    l.stream_off.push_back(add(1 + st.n_comp));
   }
-  for (int v = 0; v < set.n_mean_vecs; ++v) l.mean_off.push_back(add(1 + set.dim));
-  for (int v = 0; v < set.n_var_vecs; ++v) l.var_off.push_back(add(1 + set.dim));
+  for (const fb::FlatVec& v : set.mean_vecs) l.mean_off.push_back(add(1 + v.size()));
+  for (const fb::FlatVec& v : set.var_vecs) l.var_off.push_back(add(1 + v.size()));
   return l;
 }
 
@@ -133,8 +133,8 @@ uint64_t set_fingerprint(const fb::FlatSet& set, const AccLayout& layout) {
   for (const auto& t : set.trans) h.bytes(t.log_a.data(), t.log_a.size() * sizeof(double));
   for (const auto& c : set.comps) h.pod(c.weight);
   h.bytes(set.mean.data(), set.mean.size() * sizeof(double));
-  const std::vector<float>& ivar = set.gauss_blocks.inverse_variances();
-  h.bytes(ivar.data(), ivar.size() * sizeof(float));
+  h.bytes(set.gconst.data(), set.gconst.size() * sizeof(float));
+  for (int w : set.swidth) h.pod(w);
   return h.h;
 }
 

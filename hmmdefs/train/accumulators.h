@@ -1,9 +1,11 @@
 // Baum-Welch accumulators, laid out as one flat array of blocks:
 //   transition matrix (N states): N occupations (states 1..N) then N*N
 //     transition counts (row i, column j);
-//   state: occupation, then one count per mixture component;
-//   mean vector: occupation, then dim sums of gamma*(x - mean);
-//   variance vector: occupation, then dim sums of gamma*(x - mean)^2.
+//   stream of a state: occupation, then one count per mixture component;
+//   mean vector: occupation, then width sums of gamma*(x - mean);
+//   variance vector: occupation, then width sums of gamma*(x - mean)^2
+//     (a full covariance: the lower triangle of gamma*(x-mean)(x-mean)',
+//     row by row).
 // (Means and variances are accumulated around the current mean, as HTK
 // does, which keeps the variance update well conditioned.)
 //
@@ -23,16 +25,16 @@
 namespace ghtk {
 
 struct AccLayout {
-  std::vector<size_t> trans_off, state_off, mean_off, var_off;
+  std::vector<size_t> trans_off, stream_off, mean_off, var_off;
   std::vector<size_t> block_off, block_len;  // all blocks, in the order above
   size_t size = 0;
   int dim = 0;
-  // Assigns acc block numbers in set (FlatTrans::acc, FlatState::acc) and
+  // Assigns acc block numbers in set (FlatTrans::acc, FlatStream::acc) and
   // builds the layout.
   static AccLayout build(fb::FlatSet& set);
-  int mean_block(int v) const { return static_cast<int>(trans_off.size() + state_off.size() + v); }
+  int mean_block(int v) const { return static_cast<int>(trans_off.size() + stream_off.size() + v); }
   int var_block(int v) const {
-    return static_cast<int>(trans_off.size() + state_off.size() + mean_off.size() + v);
+    return static_cast<int>(trans_off.size() + stream_off.size() + mean_off.size() + v);
   }
 };
 

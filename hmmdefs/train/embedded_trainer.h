@@ -54,8 +54,8 @@ fb::UpdateFlags parse_update_flags(const std::string& letters);
 
 class EmbeddedTrainer {
  public:
-  // hs must be loaded; only single-stream, diagonal-covariance continuous
-  // systems are supported (HtkError 7399 otherwise).
+  // hs must be loaded; continuous-density systems with diagonal or full
+  // covariances, any number of streams (HtkError 7399 otherwise).
   EmbeddedTrainer(HmmSet& hs, const EmbeddedTrainerOptions& options, Reporter& rep);
   ~EmbeddedTrainer();
 
@@ -74,11 +74,14 @@ class EmbeddedTrainer {
   // with no model.
   std::vector<int> model_sequence(const Transcription& tr) const;
   // Forward-backward of obs (utterance `name`, checked against the set:
-  // HtkError 7350) through the models; its statistics go to ws.totals.
+  // HtkError 7350; frames in stream order) through the models; its
+  // statistics go to ws.totals. With update_obs (HERest -r: the same frames
+  // in a second parameterisation) the means and variances gather those.
   // Prints HTK's per-utterance trace lines on rep. False when no path
   // survives the beams (HTK skips the utterance).
   bool accumulate(Workspace& ws, const std::vector<int>& models, const Observations& obs,
-                  const std::string& name, Reporter& rep) const;
+                  const std::string& name, Reporter& rep,
+                  const Observations* update_obs = nullptr) const;
   // Adds a workspace's totals (any order gives the same sums).
   void add_totals(const Workspace& ws);
   // The -p N accumulator file (ours, or HTK's with HEREST: ACCFORMAT = HTK).
@@ -102,6 +105,7 @@ class EmbeddedTrainer {
 
  private:
   struct Binding;  // flat index -> HmmSet objects
+  struct Builder;  // HmmSet -> flat view
   struct UpdatePass;
   HtkAccFormat htk_format() const;
   // update()'s steps for model mi (flat index), at HTK's seams.

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hmmdefs/model/gauss_blocks.h"
+#include "hmmdefs/model/stream_gaussians.h"
 #include "htkio/base/log_math.h"
 
 namespace ghtk::fb {
@@ -16,14 +16,20 @@ namespace ghtk::fb {
 constexpr double kNoPrune = 1.0e20;   // "no pruning" beam
 
 struct MixComp {
-  int gauss = 0;             // index into FlatSet gaussian arrays
+  int gauss = 0;             // index into FlatSet's Gaussians
   double weight = 1.0;       // linear weight
   double log_weight = 0.0;   // log weight (LZERO when weight is 0)
 };
 
-struct FlatState {
+// One stream of a state: its mixture.
+struct FlatStream {
   int first_comp = 0, n_comp = 0;  // range in FlatSet::comps
   int acc = 0;                     // accumulator block (occupation, weights)
+};
+
+// An emitting state: FlatSet::n_streams() streams from first_stream.
+struct FlatState {
+  int first_stream = 0;
 };
 
 struct FlatTrans {
@@ -52,26 +58,40 @@ struct FlatModel {
   std::vector<int> states;   // emitting states 2..N-1 -> FlatSet::states
 };
 
+// A distinct mean or covariance vector (matrix, for full covariances).
+struct FlatVec {
+  int stream = 0;            // 0-based stream
+  int width = 0;             // the stream's width
+  bool full = false;         // a full covariance: width*(width+1)/2 values
+  int size() const { return full ? width * (width + 1) / 2 : width; }
+};
+
 struct FlatSet {
   int dim = 0;
-  int max_mix = 1;           // largest number of components of any state
+  std::vector<int> swidth;       // stream widths (frames are in stream order)
+  std::vector<int> soffset;      // first component of each stream in a frame
+  int max_mix = 1;           // largest number of components of any stream
   std::vector<FlatModel> models;
   std::vector<FlatTrans> trans;
   std::vector<FlatState> states;
+  std::vector<FlatStream> streams;
   std::vector<MixComp> comps;
   // Gaussians (one per distinct mixture component pdf).
+  std::vector<int> gauss_stream; // 0-based stream of each Gaussian
   std::vector<int> gauss_mean;   // distinct mean vector of each Gaussian
-  std::vector<int> gauss_var;    // distinct variance vector of each Gaussian
-  std::vector<double> mean;      // gaussians x dim, contiguous (accumulation)
+  std::vector<int> gauss_var;    // distinct covariance of each Gaussian
+  std::vector<size_t> gauss_mean_off;  // each Gaussian's mean in `mean`
+  std::vector<double> mean;      // the Gaussians' means, contiguous (accumulation)
   std::vector<float> gconst;     // per Gaussian
-  int n_mean_vecs = 0, n_var_vecs = 0;
-  int n_gauss() const { return static_cast<int>(gconst.size()); }
+  std::vector<FlatVec> mean_vecs, var_vecs;
+  int n_streams() const { return static_cast<int>(swidth.size()); }
+  int n_gauss() const { return static_cast<int>(gauss_mean.size()); }
+  const FlatStream& stream(int state, int s) const {
+    return streams[states[state].first_stream + s];
+  }
 
-  // The Gaussians for likelihoods, evaluated as HTK does, a block of
-  // GaussBlocks::kLanes at a time (gauss_blocks.h).
-  GaussBlocks gauss_blocks;
-  // Fills gauss_blocks from mean, the variances and gconst.
-  void build_blocks(const std::vector<float>& variances);
+  // The Gaussians' log densities, evaluated as HTK does.
+  StreamGaussians gaussians;
 };
 
 // HTK's minimum-duration of a transition matrix (HFB SetMinDurs): the

@@ -29,15 +29,6 @@ int min_duration(const FlatTrans& t) {
   return d[N] > N ? -1 : d[N];
 }
 
-void FlatSet::build_blocks(const std::vector<float>& variances) {
-  gauss_blocks = GaussBlocks(n_gauss(), dim, 1);
-  std::vector<float> m(dim);
-  for (int g = 0; g < n_gauss(); ++g) {
-    for (int k = 0; k < dim; ++k) m[k] = static_cast<float>(mean[static_cast<size_t>(g) * dim + k]);
-    gauss_blocks.set(g, m.data(), &variances[static_cast<size_t>(g) * dim], gconst[g]);
-  }
-}
-
 void FlatTrans::index_arcs() {
   const int N = n;
   succ.clear(), pred.clear(), all.clear();
@@ -67,27 +58,20 @@ ForwardBackward::ForwardBackward(const FlatSet& set, PruneSettings prune, Update
       prune_(prune),
       flags_(flags),
       state_cache_(set.states.size(), 0.0),
+      state_seen_(set.states.size(), 0.0),
       state_stamp_(set.states.size(), 0),
+      stream_cache_(set.streams.size(), 0.0f),
+      stream_stamp_(set.streams.size(), 0),
       comp_cache_(set.comps.size(), 0.0),
-      comp_stamp_(set.states.size(), 0),
-      gauss_cache_(static_cast<size_t>(set.gauss_blocks.num_groups()) * GaussBlocks::kLanes, 0.0f),
-      block_stamp_(set.gauss_blocks.num_groups(), 0),
+      comp_stamp_(set.streams.size(), 0),
+      gcache_(set.gaussians.make_cache()),
       occt_(1, 0.0) {}
 
-float ForwardBackward::gauss_prob(int g, const float* x) {
-  const int b = g / GaussBlocks::kLanes;
-  if (block_stamp_[b] != stamp_) {
-    block_stamp_[b] = stamp_;
-    set_.gauss_blocks.eval(b, x, &gauss_cache_[static_cast<size_t>(b) * GaussBlocks::kLanes]);
-  }
-  return gauss_cache_[g];
-}
-
-// A state's output probability as HTK's ShStrP forms it: one component's
+// A stream's output probability as HTK's ShStrP forms it: one component's
 // density as it is, several summed with LAdd, rounded to float each step.
-double ForwardBackward::state_prob(int s, const float* x) {
-  if (state_stamp_[s] == stamp_) return state_cache_[s];
-  const FlatState& st = set_.states[s];
+float ForwardBackward::stream_prob(int k, const float* x) {
+  if (stream_stamp_[k] == stamp_) return stream_cache_[k];
+  const FlatStream& st = set_.streams[k];
   float p;
   if (st.n_comp == 1) {
     p = gauss_prob(set_.comps[st.first_comp].gauss, x);
@@ -101,13 +85,34 @@ double ForwardBackward::state_prob(int s, const float* x) {
       }
     }
   }
-  state_stamp_[s] = stamp_;
-  state_cache_[s] = p;
+  stream_stamp_[k] = stamp_;
+  stream_cache_[k] = p;
   return p;
 }
 
+// A state's output probability as HTK's Setotprob forms it: with several
+// streams the sum of the streams' values, without their weights. A state
+// met again in the same frame (a shared state, or a model used twice) has
+// HTK's value for it: the sum over streams of (total - stream), halved.
+double ForwardBackward::state_prob(int s, const float* x) {
+  if (state_stamp_[s] == stamp_) return set_.n_streams() == 1 ? state_cache_[s] : state_seen_[s];
+  const int first = set_.states[s].first_stream, S = set_.n_streams();
+  float total = 0.0f;
+  if (S == 1) {
+    total = stream_prob(first, x);
+  } else {
+    for (int k = 0; k < S; ++k) total += stream_prob(first + k, x);
+    float others = 0.0f;
+    for (int k = 0; k < S; ++k) others += total - stream_cache_[first + k];
+    state_seen_[s] = others / 2;
+  }
+  state_stamp_[s] = stamp_;
+  state_cache_[s] = total;
+  return total;
+}
+
 // Output probabilities of the emitting states of models q_lo-1..q_hi at t
-// (HTK's Setotprob).
+// (HTK's Setotprob, which goes from the last model to the first).
 void ForwardBackward::set_out_probs(int t, int q_hi, int q_lo) {
   if (q_lo > 1) --q_lo;
   Column& c = ocol_[t];
@@ -117,7 +122,7 @@ void ForwardBackward::set_out_probs(int t, int q_hi, int q_lo) {
   out_buf_.resize(c.pos + off_[q_hi + 1] - off_[q_lo]);
   ++stamp_;
   const float* x = obs_ + static_cast<size_t>(t - 1) * set_.dim;
-  for (int q = q_lo; q <= q_hi; ++q) {
+  for (int q = q_hi; q >= q_lo; --q) {
     const FlatModel& m = model(q);
     double* o = &out_buf_[c.pos + off_[q] - off_[q_lo]];
     o[0] = o[m.n_states - 1] = LZERO;
@@ -250,12 +255,14 @@ bool ForwardBackward::backward(double thresh) {
   return pr_ > LSMALL;
 }
 
-bool ForwardBackward::run(const std::vector<int>& models, const float* obs, int T,
-                          UttAccum& acc, Reporter& rep, const std::string& data_name) {
+bool ForwardBackward::run(const std::vector<int>& models, const float* obs,
+                          const float* update_obs, int T, UttAccum& acc, Reporter& rep,
+                          const std::string& data_name) {
   const int Q = static_cast<int>(models.size());
   Q_ = Q;
   T_ = T;
   obs_ = obs;
+  update_obs_ = update_obs ? update_obs : obs;
   seq_.assign(1, 0);
   seq_.insert(seq_.end(), models.begin(), models.end());
   off_.assign(Q + 2, 0);
@@ -446,9 +453,10 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
     x -= pr;
     occt[i] = (x > MINEARG) ? std::exp(x) : 0.0;
   }
-  const float* ot = obs_ + static_cast<size_t>(t - 1) * set_.dim;
-  const int dim = set_.dim;
   if (flags_.means || flags_.vars || flags_.weights) {
+    const float* x = obs_ + static_cast<size_t>(t - 1) * set_.dim;
+    const float* ot = update_obs_ + static_cast<size_t>(t - 1) * set_.dim;
+    const int S = set_.n_streams();
     for (int j = 2; j < N; ++j) {
       double initx = LZERO;
       if (set_.max_mix > 1) {
@@ -458,59 +466,18 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
             initx = log_add(initx, aqt1[A.pred[k].from - 1] + A.pred[k].a);
         initx += bqt[j - 1] - pr;
       }
-      const int s = m.states[j - 2];
-      const FlatState& st = set_.states[s];
-      double* wacc = acc.block(st.acc);
-      const bool mmix = st.n_comp > 1;
-      if (mmix && comp_stamp_[s] != stamp_) {
-        comp_stamp_[s] = stamp_;
-        for (int c = 0; c < st.n_comp; ++c) {
-          const MixComp& mc = set_.comps[st.first_comp + c];
-          comp_cache_[st.first_comp + c] =
-              mc.log_weight > LMINMIX ? gauss_prob(mc.gauss, ot) : LZERO;
-        }
+      const int first = set_.states[m.states[j - 2]].first_stream;
+      const double occ = aqt[j - 1] + bqt[j - 1] - pr;
+      if (S == 1) {
+        accumulate_stream(first, initx, 0.0, occ, x, ot, acc);
+        continue;
       }
-      double ste_sum = 0.0;
-      for (int c = 0; c < st.n_comp; ++c) {
-        const MixComp& mc = set_.comps[st.first_comp + c];
-        if (!(mc.log_weight > LMINMIX)) continue;
-        const double x = mmix ? initx + mc.log_weight + comp_cache_[st.first_comp + c]
-                              : aqt[j - 1] + bqt[j - 1] - pr;
-        if (!(-x < prune_.min_frwd)) continue;
-        // One component: the state occupation computed above is exp(x).
-        const double lr = mmix ? std::exp(x) : occt[j];
-        ste_sum += lr;
-        if (flags_.weights) wacc[1 + c] += lr;
-        if (!(flags_.means || flags_.vars)) continue;
-        const int g = mc.gauss;
-        const double* mean = &set_.mean[static_cast<size_t>(g) * dim];
-        if (flags_.means) {
-          double* ma = acc.block(acc.layout().mean_block(set_.gauss_mean[g]));
-          ma[0] += lr;
-          double* mu = ma + 1;
-          if (flags_.vars) {
-            double* va = acc.block(acc.layout().var_block(set_.gauss_var[g]));
-            va[0] += lr;
-            double* v = va + 1;
-            for (int k = 0; k < dim; ++k) {
-              const double z = ot[k] - mean[k], zl = z * lr;
-              mu[k] += zl;
-              v[k] += z * zl;
-            }
-          } else {
-            for (int k = 0; k < dim; ++k) mu[k] += (ot[k] - mean[k]) * lr;
-          }
-        } else {
-          double* va = acc.block(acc.layout().var_block(set_.gauss_var[g]));
-          va[0] += lr;
-          double* v = va + 1;
-          for (int k = 0; k < dim; ++k) {
-            const double z = ot[k] - mean[k];
-            v[k] += z * z * lr;
-          }
-        }
-      }
-      wacc[0] += ste_sum;
+      // The other streams' log densities, as HTK's Setotprob leaves them.
+      float total = 0.0f;
+      for (int k = 0; k < S; ++k) total += stream_prob(first + k, x);
+      for (int k = 0; k < S; ++k)
+        accumulate_stream(first + k, initx, static_cast<float>(total - stream_cache_[first + k]),
+                          occ, x, ot, acc);
     }
   }
   if (flags_.trans) {
@@ -536,6 +503,71 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
         if (xt > MINEARG) ti[N - 1] += std::exp(xt);
       }
     }
+  }
+}
+
+// One stream of a state at one frame (HTK's UpMixParms): initx is the log
+// probability of entering the state at t (used with several components),
+// other the log densities of the other streams, occ the state's log
+// occupation; x the frame the models align, ot the one accumulated.
+void ForwardBackward::accumulate_stream(int k, double initx, double other, double occ,
+                                        const float* x, const float* ot, UttAccum& acc) {
+  const FlatStream& st = set_.streams[k];
+  double* wacc = acc.block(st.acc);
+  const bool mmix = st.n_comp > 1;
+  if (mmix && comp_stamp_[k] != stamp_) {
+    comp_stamp_[k] = stamp_;
+    for (int c = 0; c < st.n_comp; ++c) {
+      const MixComp& mc = set_.comps[st.first_comp + c];
+      comp_cache_[st.first_comp + c] = mc.log_weight > LMINMIX ? gauss_prob(mc.gauss, x) : LZERO;
+    }
+  }
+  double ste_sum = 0.0;
+  for (int c = 0; c < st.n_comp; ++c) {
+    const MixComp& mc = set_.comps[st.first_comp + c];
+    if (!(mc.log_weight > LMINMIX)) continue;
+    const double lx = mmix ? initx + mc.log_weight + comp_cache_[st.first_comp + c] + other : occ;
+    if (!(-lx < prune_.min_frwd)) continue;
+    const double lr = std::exp(lx);
+    ste_sum += lr;
+    if (flags_.weights) wacc[1 + c] += lr;
+    if (flags_.means || flags_.vars) accumulate_gaussian(mc.gauss, lr, ot, acc);
+  }
+  wacc[0] += ste_sum;
+}
+
+// A Gaussian's mean and covariance statistics: sums of lr * (o - mean) and
+// lr * (o - mean)^2 (a full covariance: the lower triangle of the outer
+// product), around the current mean as HTK.
+void ForwardBackward::accumulate_gaussian(int g, double lr, const float* ot,
+                                          UttAccum& acc) const {
+  const int k = set_.gauss_stream[g];
+  const float* o = ot + set_.soffset[k];
+  const int w = set_.swidth[k];
+  const double* mean = &set_.mean[set_.gauss_mean_off[g]];
+  const bool full = set_.var_vecs[set_.gauss_var[g]].full;
+  double* mu = nullptr;
+  if (flags_.means) {
+    double* ma = acc.block(acc.layout().mean_block(set_.gauss_mean[g]));
+    ma[0] += lr;
+    mu = ma + 1;
+  }
+  double* v = nullptr;
+  if (flags_.vars) {
+    double* va = acc.block(acc.layout().var_block(set_.gauss_var[g]));
+    va[0] += lr;
+    v = va + 1;
+  }
+  for (int d = 0; d < w; ++d) {
+    const double z = o[d] - mean[d], zl = z * lr;
+    if (mu) mu[d] += zl;
+    if (!v) continue;
+    if (!full) {
+      v[d] += z * zl;
+      continue;
+    }
+    double* row = v + d * (d + 1) / 2;
+    for (int e = 0; e <= d; ++e) row[e] += (o[e] - mean[e]) * zl;
   }
 }
 

@@ -34,14 +34,16 @@ class ForwardBackward {
  public:
   ForwardBackward(const FlatSet& set, PruneSettings prune, UpdateFlags flags);
 
-  // Aligns observations (T frames x set.dim, row-major floats) with the model
-  // sequence (physical model indices) and adds the statistics to acc.
+  // Aligns observations (T frames x set.dim, row-major floats, in stream
+  // order) with the model sequence (physical model indices) and adds the
+  // statistics to acc. With update_obs (HERest -r) the means and variances
+  // gather those frames instead (same size), the alignment still obs.
   // Returns false, after HTK's trace lines (at trace level 1) and warning
   // 7324 through rep, when the utterance cannot be aligned: too few
   // frames for the models, or no path inside the largest beam. acc is
   // left untouched then. data_name is used in messages.
-  bool run(const std::vector<int>& models, const float* obs, int T, UttAccum& acc,
-           Reporter& rep, const std::string& data_name);
+  bool run(const std::vector<int>& models, const float* obs, const float* update_obs, int T,
+           UttAccum& acc, Reporter& rep, const std::string& data_name);
 
  private:
   struct Column {  // one time's slice of a per-model array
@@ -54,7 +56,11 @@ class ForwardBackward {
   void accumulate(int t, int q, UttAccum& acc);
   double max_model_prob(int q, int t, int minq) const;
   double state_prob(int s, const float* x);
-  float gauss_prob(int g, const float* x);
+  float stream_prob(int st, const float* x);
+  float gauss_prob(int g, const float* x) { return set_.gaussians.log_prob(g, x, stamp_, gcache_); }
+  void accumulate_stream(int st, double initx, double other, double occ, const float* x,
+                         const float* ot, UttAccum& acc);
+  void accumulate_gaussian(int g, double lr, const float* ot, UttAccum& acc) const;
   double* beta(int t, int q) { return &beta_buf_[bcol_[t].pos + off_[q] - off_[bcol_[t].lo]]; }
   const double* beta(int t, int q) const {
     return &beta_buf_[bcol_[t].pos + off_[q] - off_[bcol_[t].lo]];
@@ -77,19 +83,23 @@ class ForwardBackward {
   std::vector<int> min_dur_;  // 1..Q
   int Q_ = 0, T_ = 0;
   const float* obs_ = nullptr;
+  const float* update_obs_ = nullptr;
   double pr_ = 0.0;  // total log likelihood of the utterance (the backward pass's P(O))
   // Beam limits (1..T) and the stored columns.
   std::vector<int> q_lo_, q_hi_;
   std::vector<Column> bcol_, ocol_;
   std::vector<double> beta_buf_, out_buf_;
   std::vector<double> max_p_;
-  // Per-frame state likelihood cache, shared states computed once.
-  std::vector<double> state_cache_;
+  // Per-frame likelihood caches, shared structures computed once. With
+  // several streams a state met again in the same frame gets HTK's value
+  // for a state seen before (state_seen_).
+  std::vector<double> state_cache_, state_seen_;
   std::vector<long> state_stamp_;
+  std::vector<float> stream_cache_;  // stream log densities, per stream
+  std::vector<long> stream_stamp_;
   std::vector<double> comp_cache_;  // component log densities, per comp
-  std::vector<long> comp_stamp_;
-  std::vector<float> gauss_cache_;  // per Gaussian, filled a block at a time
-  std::vector<long> block_stamp_;
+  std::vector<long> comp_stamp_;    // per stream
+  StreamGaussians::Cache gcache_;
   long stamp_ = 0;
   // Forward pass: two alpha columns over all composite states.
   std::vector<double> alpha_, alpha1_;

@@ -33,8 +33,8 @@ struct Dump {
 
 Dump dump_plan(const fb::FlatSet& set, const AccLayout& l, const HtkAccFormat& f) {
   std::vector<char> state_seen(set.states.size(), 0), gauss_seen(set.n_gauss(), 0),
-      mean_seen(set.n_mean_vecs, 0), var_seen(set.n_var_vecs, 0), trans_seen(set.trans.size(), 0);
-  const size_t dim = set.dim;
+      mean_seen(set.mean_vecs.size(), 0), var_seen(set.var_vecs.size(), 0),
+      trans_seen(set.trans.size(), 0);
   Dump d;
   for (int m = 0; m < static_cast<int>(set.models.size()); ++m) {
     const fb::FlatModel& fm = set.models[m];
@@ -42,21 +42,26 @@ Dump dump_plan(const fb::FlatSet& set, const AccLayout& l, const HtkAccFormat& f
     for (int s : fm.states) {
       if (state_seen[s]) continue;
       state_seen[s] = 1;
-      const fb::FlatState& st = set.states[s];
-      const size_t so = l.state_off[s];
-      dm.blocks.push_back({so + 1, static_cast<size_t>(st.n_comp), so, 1});
-      for (int c = st.first_comp; c < st.first_comp + st.n_comp; ++c) {
-        const int g = set.comps[c].gauss;
-        if (gauss_seen[g]) continue;
-        gauss_seen[g] = 1;
-        const int mv = set.gauss_mean[g], vv = set.gauss_var[g];
-        if (f.means && !mean_seen[mv]) {
-          mean_seen[mv] = 1;
-          dm.blocks.push_back({l.mean_off[mv] + 1, dim, l.mean_off[mv], 1});
-        }
-        if (f.vars && !var_seen[vv]) {
-          var_seen[vv] = 1;
-          dm.blocks.push_back({l.var_off[vv] + 1, dim, l.var_off[vv], 1});
+      for (int k = 0; k < set.n_streams(); ++k) {
+        const int sk = set.states[s].first_stream + k;
+        const fb::FlatStream& st = set.streams[sk];
+        const size_t so = l.stream_off[sk];
+        dm.blocks.push_back({so + 1, static_cast<size_t>(st.n_comp), so, 1});
+        for (int c = st.first_comp; c < st.first_comp + st.n_comp; ++c) {
+          const int g = set.comps[c].gauss;
+          if (gauss_seen[g]) continue;
+          gauss_seen[g] = 1;
+          const int mv = set.gauss_mean[g], vv = set.gauss_var[g];
+          if (f.means && !mean_seen[mv]) {
+            mean_seen[mv] = 1;
+            const size_t n = set.mean_vecs[mv].size();
+            dm.blocks.push_back({l.mean_off[mv] + 1, n, l.mean_off[mv], 1});
+          }
+          if (f.vars && !var_seen[vv]) {
+            var_seen[vv] = 1;
+            const size_t n = set.var_vecs[vv].size();
+            dm.blocks.push_back({l.var_off[vv] + 1, n, l.var_off[vv], 1});
+          }
         }
       }
     }

@@ -177,6 +177,17 @@ void Config::set(const std::string& module, const std::string& name, const std::
   entries_.insert(entries_.begin(), e);
 }
 
+Config Config::channel(const std::string& channel, const std::string& as) const {
+  const std::string c = to_upper(channel), a = to_upper(as);
+  Config out;
+  for (const ConfigEntry& e : entries_) {
+    if (e.module == a) continue;
+    out.entries_.push_back(e);
+    if (e.module == c) out.entries_.back().module = a;
+  }
+  return out;
+}
+
 const ConfigEntry* Config::find(const std::string& module, const std::string& name) const {
   std::string m = to_upper(module), n = to_upper(name);
   if (!m.empty())

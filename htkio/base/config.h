@@ -54,6 +54,12 @@ class Config {
   long int_or(const std::string& module, const std::string& name, long dflt) const;
   double float_or(const std::string& module, const std::string& name, double dflt) const;
 
+  // HTK's SetChannel: the configuration as module `as` sees it when it
+  // reads channel `channel`'s entries (HERest -r reads its two data files
+  // through channels HPARM1 and HPARM2): `channel:` entries become `as:`
+  // ones, and the `as:` entries are no longer seen.
+  Config channel(const std::string& channel, const std::string& as) const;
+
   // The -D listing, laid out as HTK prints it (newest entry first).
   std::string print() const;
   bool empty() const { return entries_.empty(); }

@@ -1,5 +1,6 @@
 #include "htkio/parm/parm_obs.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "htkio/base/error.h"
@@ -26,17 +27,16 @@ void put_item(std::string& out, const char* item, int& k, int items, bool more) 
   }
 }
 
-}  // namespace
-
-StreamLayout stream_widths(ParmKind pk, int size, int n_streams) {
-  StreamLayout L;
+// HTK's standard split (SetStreamWidths without widths given); false when
+// the kind cannot be split into n_streams.
+bool standard_split(ParmKind pk, int size, int n_streams, StreamLayout& L) {
   L.kind = pk;
   const bool energy = has(pk, HASENERGY | HASZEROC);
   if (energy && has(pk, HASNULLE)) ++size;
   if (base_kind(pk) == DISCRETE) {
     L.discrete = true;
     L.widths.assign(size, 1);
-    return L;
+    return true;
   }
   const Spans sp = find_spans(pk, size);
   const int ne_tab = num_energy(pk);
@@ -81,10 +81,49 @@ StreamLayout stream_widths(ParmKind pk, int size, int n_streams) {
     default:
       ok = false;
   }
-  if (!ok)
+  return ok;
+}
+
+}  // namespace
+
+StreamLayout stream_widths(ParmKind pk, int size, int n_streams) {
+  StreamLayout L;
+  if (!standard_split(pk, size, n_streams, L))
     raise(6372, strf("SetStreamWidths: cant split %s into %d streams",
                      kind_to_string(pk).c_str(), n_streams));
   return L;
+}
+
+bool energy_stream_separate(ParmKind kind, int vec_size, const std::vector<int>& widths) {
+  StreamLayout L;
+  if (widths.size() < 2 || !standard_split(kind, vec_size, static_cast<int>(widths.size()), L))
+    return false;
+  return L.energy_separate && L.widths == widths;
+}
+
+void to_stream_order(FrameMatrix& frames, ParmKind kind, const std::vector<int>& widths) {
+  const int dim = static_cast<int>(frames.cols());
+  if (!energy_stream_separate(kind, dim, widths)) return;
+  // The table's blocks (statics, deltas, ...) each end with their energy;
+  // with _N the statics' energy is absent from the observations.
+  const int n_energy = num_energy(kind);
+  const bool null_e = has(kind, HASNULLE);
+  const int block = (dim + (null_e ? 1 : 0)) / n_energy;
+  std::vector<int> order, energies;
+  for (int b = 0, col = 0; b < n_energy; ++b) {
+    const int width = (b == 0 && null_e) ? block - 1 : block;
+    const int n_plain = block - 1;
+    for (int j = 0; j < n_plain; ++j) order.push_back(col + j);
+    if (width == block) energies.push_back(col + n_plain);
+    col += width;
+  }
+  order.insert(order.end(), energies.begin(), energies.end());
+  std::vector<float> row(dim);
+  for (Eigen::Index t = 0; t < frames.rows(); ++t) {
+    float* r = frames.row(t).data();
+    for (int k = 0; k < dim; ++k) row[k] = r[order[k]];
+    std::copy(row.begin(), row.end(), r);
+  }
 }
 
 void extract_observation(const float* fp, const StreamLayout& L,

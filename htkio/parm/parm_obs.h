@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "htkio/parm/parm.h"
 #include "htkio/parm/parmkind.h"
 
 namespace ghtk {
@@ -19,6 +20,18 @@ struct StreamLayout {
 // The standard split of vectors of `vec_size` components (after _N) into
 // n_streams. Throws HtkError 6372 when the kind cannot be split so.
 StreamLayout stream_widths(ParmKind kind, int vec_size, int n_streams);
+
+// HParm's SetStreamWidths for a model set whose stream widths are given:
+// true when they are the standard split of `kind` with the energies in a
+// stream of their own (HTK's eSep); the observations must then be put in
+// stream order (to_stream_order). Other widths split vectors by position.
+bool energy_stream_separate(ParmKind kind, int vec_size, const std::vector<int>& widths);
+
+// The observations (without any _N energy) with each frame's components in
+// stream order, as HParm's ExtractObservation gives them to the models:
+// with the energies in a stream of their own they are moved, block by
+// block, after the other components; otherwise frames are left as they are.
+void to_stream_order(FrameMatrix& frames, ParmKind kind, const std::vector<int>& widths);
 
 // Splits one row of the converted table (still holding any _N energy) into
 // per-stream vectors; out must have one vector per stream (resized here).

@@ -52,6 +52,7 @@ double ladd(double x, double y) {
 
 DecoderModels::DecoderModels(const HmmSet& hs) : compiled_(hs) {
   parm_kind_ = hs.opts.parm_kind;
+  swidth_ = hs.opts.swidth;
   std::map<const HmmDef*, int> index;
   std::vector<size_t> offset;
   for (const HmmDef* def : hs.physical_hmms()) {
@@ -83,49 +84,57 @@ DecoderModels::DecoderModels(const HmmSet& hs) : compiled_(hs) {
   exact_ = build_exact(hs);
 }
 
-// Gathers every Gaussian by its dense index into lane-interleaved arrays
-// and every state's mixture; false if the set is not single-stream
-// diagonal (then the compiled set is used).
+// Gathers every Gaussian by its dense index, with the stream it serves,
+// and every state's streams and mixtures; false if the set has Gaussians
+// other than diagonal and full covariance ones (then the compiled set is
+// used).
 bool DecoderModels::build_exact(const HmmSet& hs) {
   const int S = compiled_.num_states();
   std::vector<const StateInfo*> states(S + 1, nullptr);
-  std::vector<const MixPdf*> gauss(compiled_.num_gaussians() + 1, nullptr);
+  std::vector<std::pair<int, const MixPdf*>> gauss(compiled_.num_gaussians(), {0, nullptr});
   for (const HmmDef* def : hs.physical_hmms())
     for (int j = 1; j + 1 < def->num_states; ++j) {
       const StateInfo* si = def->states[j].get();
       if (si->index < 1 || si->index > S) return false;
-      if (si->streams.size() != 1 || si->weights) return false;
+      if (si->streams.size() != swidth_.size()) return false;
+      if (si->weights && si->weights->size() != static_cast<int>(si->streams.size())) return false;
       states[si->index] = si;
-      for (const MixtureElem& me : si->streams[0].mix) {
-        const MixPdf* mp = me.pdf.get();
-        if (!mp || mp->ckind != CovKind::Diag || mp->index < 1 ||
-            mp->index >= static_cast<int>(gauss.size()))
-          return false;
-        gauss[mp->index] = mp;
-      }
+      for (size_t k = 0; k < si->streams.size(); ++k)
+        for (const MixtureElem& me : si->streams[k].mix) {
+          const MixPdf* mp = me.pdf.get();
+          if (!mp || (mp->ckind != CovKind::Diag && mp->ckind != CovKind::Full) ||
+              mp->index < 1 || mp->index > static_cast<int>(gauss.size()) ||
+              mp->size() != swidth_[k])
+            return false;
+          if (!gauss[mp->index - 1].second) gauss[mp->index - 1] = {static_cast<int>(k), mp};
+        }
     }
-  const int dim = compiled_.vec_size();
-  const int ngauss = static_cast<int>(gauss.size()) - 1;
-  gauss_ = GaussBlocks(ngauss, dim, kBlock);
-  for (int m = 1; m <= ngauss; ++m) {
-    const MixPdf* mp = gauss[m];
-    if (!mp) continue;
-    if (mp->size() != dim) return false;
-    gauss_.set(m - 1, mp->mean->v.data(), mp->var->v.data(), mp->gconst);
-  }
-  first_comp_.assign(S + 2, 0);
+  for (const auto& g : gauss)
+    if (!g.second) return false;
+  gauss_ = StreamGaussians(swidth_, gauss, kBlock);
+  first_stream_.assign(S + 2, 0);
+  weighted_.assign(S + 1, 0);
   for (int j = 1; j <= S; ++j) {
-    first_comp_[j] = static_cast<int>(comps_.size());
+    first_stream_[j] = static_cast<int>(streams_.size());
     if (!states[j]) continue;
-    const auto& mix = states[j]->streams[0].mix;
-    for (const MixtureElem& me : mix) {
-      float lw = mix.size() == 1 ? 0.0f
-                 : me.weight < MINMIX ? static_cast<float>(LZERO)
-                                      : static_cast<float>(std::log(me.weight));
-      comps_.push_back({me.pdf->index, lw});
+    const StateInfo& si = *states[j];
+    weighted_[j] = si.streams.size() > 1 || si.weights;
+    for (size_t k = 0; k < si.streams.size(); ++k) {
+      Stream st;
+      st.first_comp = static_cast<int>(comps_.size());
+      st.weight = si.weights ? si.weights->v[k] : 1.0f;
+      const auto& mix = si.streams[k].mix;
+      for (const MixtureElem& me : mix) {
+        float lw = mix.size() == 1 ? 0.0f
+                   : me.weight < MINMIX ? static_cast<float>(LZERO)
+                                        : static_cast<float>(std::log(me.weight));
+        comps_.push_back({me.pdf->index, lw});
+      }
+      st.end_comp = static_cast<int>(comps_.size());
+      streams_.push_back(st);
     }
   }
-  first_comp_[S + 1] = static_cast<int>(comps_.size());
+  first_stream_[S + 1] = static_cast<int>(streams_.size());
   return true;
 }
 
@@ -133,31 +142,32 @@ LikelihoodCache DecoderModels::make_cache() const {
   LikelihoodCache c;
   c.state.assign(num_states() + 1, 0.0f);
   c.state_stamp.assign(num_states() + 1, -1);
-  c.group.assign(static_cast<size_t>(gauss_.num_groups()) * gauss_.group_size(), 0.0f);
-  c.group_stamp.assign(gauss_.num_groups(), -1);
+  c.gauss = gauss_.make_cache();
   return c;
 }
 
-float DecoderModels::exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const {
-  auto gauss = [&](int m) {
-    const int b = (m - 1) / gauss_.group_size();
-    if (c.group_stamp[b] != stamp) {
-      gauss_.eval(b, x, c.group.data() + static_cast<size_t>(b) * gauss_.group_size());
-      c.group_stamp[b] = stamp;
-    }
-    return c.group[m - 1];
-  };
-  const int b = first_comp_[j], e = first_comp_[j + 1];
-  if (e - b == 1) return gauss(comps_[b].gauss);
+// HRec's cSOutP: one component's density, or the components log-added
+// with their weights, in single precision.
+float DecoderModels::exact_stream(const Stream& s, const float* x, int stamp,
+                                  LikelihoodCache& c) const {
+  auto gauss = [&](int m) { return gauss_.log_prob(m - 1, x, stamp, c.gauss); };
+  if (s.end_comp - s.first_comp == 1) return gauss(comps_[s.first_comp].gauss);
   float bx = static_cast<float>(LZERO);
-  for (int k = b; k < e; ++k) {
+  for (int k = s.first_comp; k < s.end_comp; ++k) {
     const float wt = comps_[k].log_weight;
-    if (static_cast<double>(wt) > LMINMIX) {
-      float px = gauss(comps_[k].gauss);
-      bx = static_cast<float>(ladd(bx, wt + px));
-    }
+    if (static_cast<double>(wt) > LMINMIX) bx = static_cast<float>(ladd(bx, wt + gauss(comps_[k].gauss)));
   }
   return bx;
+}
+
+// HRec's cPOutP: one stream without weights as it is, else the weighted
+// sum of the streams.
+float DecoderModels::exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const {
+  const int b = first_stream_[j], e = first_stream_[j + 1];
+  if (!weighted_[j]) return exact_stream(streams_[b], x, stamp, c);
+  float outp = 0.0f;
+  for (int k = b; k < e; ++k) outp += streams_[k].weight * exact_stream(streams_[k], x, stamp, c);
+  return outp;
 }
 
 int DecoderModels::find(const std::string& logical) const {

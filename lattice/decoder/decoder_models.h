@@ -3,11 +3,13 @@
 // indexes of its emitting states, plus the Gaussians that give each
 // state's log-likelihood.
 //
-// For single-stream diagonal-covariance sets the Gaussians are evaluated
-// exactly as HTK 3.4.1 does (GaussBlocks: single precision, inverse
-// variances, the dimensions summed in order, many Gaussians per vector
-// instruction), so scores and pruning decisions agree with HTK bit for
-// bit. Other sets fall back to hmmdefs' CompiledHmmSet.
+// For sets of diagonal and full covariance Gaussians, one stream or
+// several, the Gaussians are evaluated exactly as HTK 3.4.1 does
+// (StreamGaussians: single precision, inverse variances, the dimensions
+// summed in order, many Gaussians per vector instruction) and streams and
+// mixtures combined as HRec's cPOutP does, so scores and pruning decisions
+// agree with HTK bit for bit. Other sets fall back to hmmdefs'
+// CompiledHmmSet. Frames are in stream order (to_stream_order).
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -16,7 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "hmmdefs/model/gauss_blocks.h"
+#include "hmmdefs/model/stream_gaussians.h"
 #include "hmmdefs/model/hmmset.h"
 #include "hmmdefs/model/likelihood.h"
 
@@ -38,11 +40,13 @@ struct DecoderHmm {
 
 // Per-decoder scratch for the once-per-frame likelihood cache.
 struct LikelihoodCache {
-  std::vector<float> state, group;   // values (group: by Gaussian, in blocks)
-  std::vector<int> state_stamp, group_stamp;  // frame of each value (group: per block)
+  std::vector<float> state;       // values
+  std::vector<int> state_stamp;   // frame of each value
+  StreamGaussians::Cache gauss;
   void reset() {
     std::fill(state_stamp.begin(), state_stamp.end(), -1);
-    std::fill(group_stamp.begin(), group_stamp.end(), -1);
+    std::fill(gauss.block_stamp.begin(), gauss.block_stamp.end(), -1);
+    std::fill(gauss.full_stamp.begin(), gauss.full_stamp.end(), -1);
   }
 };
 
@@ -54,6 +58,7 @@ class DecoderModels {
   explicit DecoderModels(const HmmSet& hs);
 
   int vec_size() const { return compiled_.vec_size(); }
+  const std::vector<int>& swidth() const { return swidth_; }
   ParmKind parm_kind() const { return parm_kind_; }
   int num_states() const { return compiled_.num_states(); }
   const DecoderHmm& hmm(int i) const { return hmms_[i]; }
@@ -79,7 +84,12 @@ class DecoderModels {
     int gauss;
     float log_weight;
   };
+  struct Stream {
+    int first_comp = 0, end_comp = 0;
+    float weight = 1.0f;
+  };
   float exact_state(int j, const float* x, int stamp, LikelihoodCache& c) const;
+  float exact_stream(const Stream& s, const float* x, int stamp, LikelihoodCache& c) const;
   bool build_exact(const HmmSet& hs);
 
   CompiledHmmSet compiled_;
@@ -87,10 +97,13 @@ class DecoderModels {
   std::vector<uint32_t> arena_;  // lo, hi, state (int) and trans (float) of each model
   std::unordered_map<std::string, int> logical_;
   ParmKind parm_kind_ = 0;
+  std::vector<int> swidth_;
 
   bool exact_ = false;
-  GaussBlocks gauss_;               // Gaussian m (1-based) is number m-1
-  std::vector<int> first_comp_;             // per state (size num_states+2)
+  StreamGaussians gauss_;           // Gaussian m (1-based) is number m-1
+  std::vector<int> first_stream_;   // per state (size num_states+2)
+  std::vector<char> weighted_;      // per state: stream weights apply
+  std::vector<Stream> streams_;
   std::vector<Comp> comps_;
 };
 

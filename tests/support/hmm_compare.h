@@ -53,23 +53,34 @@ inline int compare_sets(const HmmSet& a, const HmmSet& b, double rel, double abs
         check(pa, pb, ha->name + " trans");
       }
     for (int i = 1; i + 1 < N; ++i) {
-      const StreamElem& sa = ha->states[i]->streams[0];
-      const StreamElem& sb = hb->states[i]->streams[0];
-      EXPECT_EQ(sa.num_mix(), sb.num_mix());
-      if (sa.num_mix() != sb.num_mix()) continue;
-      for (int m = 0; m < sa.num_mix(); ++m) {
-        const std::string at = ha->name + " state " + std::to_string(i + 1) + " mix " +
-                               std::to_string(m + 1);
-        check(sa.mix[m].weight, sb.mix[m].weight, at + " weight");
-        const MixPdf& pa = *sa.mix[m].pdf;
-        const MixPdf& pb = *sb.mix[m].pdf;
-        EXPECT_EQ(pa.mean->size(), pb.mean->size());
-        if (pa.mean->size() != pb.mean->size()) continue;
-        for (int k = 0; k < pa.mean->size(); ++k) {
-          check(pa.mean->v[k], pb.mean->v[k], at + " mean");
-          check(pa.var->v[k], pb.var->v[k], at + " var");
+      const StateInfo& ia = *ha->states[i];
+      const StateInfo& ib = *hb->states[i];
+      const std::string st = ha->name + " state " + std::to_string(i + 1);
+      EXPECT_EQ(ia.streams.size(), ib.streams.size()) << st;
+      if (ia.streams.size() != ib.streams.size()) continue;
+      EXPECT_EQ(!ia.weights, !ib.weights) << st << " stream weights";
+      if (ia.weights && ib.weights)
+        for (int s = 0; s < ia.weights->size(); ++s)
+          check(ia.weights->v[s], ib.weights->v[s], st + " stream weight");
+      for (size_t s = 0; s < ia.streams.size(); ++s) {
+        const StreamElem& sa = ia.streams[s];
+        const StreamElem& sb = ib.streams[s];
+        EXPECT_EQ(sa.num_mix(), sb.num_mix());
+        if (sa.num_mix() != sb.num_mix()) continue;
+        for (int m = 0; m < sa.num_mix(); ++m) {
+          const std::string at = st + " stream " + std::to_string(s + 1) + " mix " +
+                                 std::to_string(m + 1);
+          check(sa.mix[m].weight, sb.mix[m].weight, at + " weight");
+          const MixPdf& pa = *sa.mix[m].pdf;
+          const MixPdf& pb = *sb.mix[m].pdf;
+          EXPECT_EQ(pa.mean->size(), pb.mean->size());
+          if (pa.mean->size() != pb.mean->size()) continue;
+          for (int k = 0; k < pa.mean->size(); ++k) {
+            check(pa.mean->v[k], pb.mean->v[k], at + " mean");
+            if (pa.var && pb.var) check(pa.var->v[k], pb.var->v[k], at + " var");
+          }
+          check(pa.gconst, pb.gconst, at + " gconst");
         }
-        check(pa.gconst, pb.gconst, at + " gconst");
       }
     }
   }
