@@ -32,7 +32,7 @@ void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
   make_hmm_set(hs, job.hmm_list);
   load_hmm_set(hs, job.hmm_dir, job.hmm_ext, mcfg, &r);
   if (r.trace() != 0) print_loaded(hs, r);
-  HmmEditor ed(hs, r);
+  HmmEditor ed(hs, r, cfg.bool_or("HHED", "USELEAFSTATS", true));
   ed.run_script(script, job.script_file);
   if (r.tracing(7)) r.print("\nSaving new HMM files ...\n");
   ed.finish();

@@ -5,6 +5,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "hmmdefs/edit/context_models.h"
 #include "hmmdefs/edit/edit_trace.h"
 #include "hmmdefs/edit/mixture_split.h"
 #include "hmmdefs/edit/tying.h"
@@ -12,10 +13,25 @@
 #include "hmmdefs/model/itemlist.h"
 #include "hmmdefs/model/likelihood.h"
 #include "htkio/base/error.h"
+#include "htkio/base/files.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
 
 namespace ghtk {
+
+namespace {
+
+// An HMM list for CL or AU (HTK's MakeHMMSet in `command`).
+std::vector<HmmListEntry> read_list(const std::string& fn, const char* command) {
+  try {
+    return read_hmm_list(fn);
+  } catch (HtkError& e) {
+    e.wrap(2628, strf("%s: MakeHMMSet failed", command));
+    throw;
+  }
+}
+
+}  // namespace
 
 void HmmEditor::skip_space() {
   while (pos_ < text_->size() && std::isspace(static_cast<unsigned char>((*text_)[pos_]))) ++pos_;
@@ -51,6 +67,7 @@ double HmmEditor::read_float(const char* what, double lo, double hi) {
 void HmmEditor::run_script(const std::string& text, const std::string& name) {
   text_ = &text;
   pos_ = 0;
+  std::string last;
   for (;;) {
     skip_space();
     if (pos_ + 2 > text.size()) break;
@@ -64,9 +81,18 @@ void HmmEditor::run_script(const std::string& text, const std::string& name) {
     else if (cmd == "TI") tie();
     else if (cmd == "UT") untie();
     else if (cmd == "CO") compact();
+    else if (cmd == "CL") clone();
+    else if (cmd == "LS") load_stats(read_string("LS stats file name"), true);
+    else if (cmd == "RO") outliers();
+    else if (cmd == "QS") question();
+    else if (cmd == "TB") tree_build(last == "TB");
+    else if (cmd == "ST") show_trees();
+    else if (cmd == "AU") add_unseen();
+    else if (cmd == "TR") set_trace();
     else if (cmd == "SH") show();
     else if (cmd == "RN") hs_.opts.hmm_set_id = read_string("RN Rename the HMM Set identifier");
     else raise(2650, strf("DoEdit: Command %s not recognised (in %s)", cmd.c_str(), name.c_str()));
+    last = cmd;
   }
   text_ = nullptr;
 }
@@ -160,6 +186,160 @@ void HmmEditor::untie() {
     return;
   }
   untie_items(hs_, l, rep_);
+}
+
+// CL listfile: HTK's CloneCommand.
+void HmmEditor::clone() {
+  const std::string fn = read_string("CL hmmlist file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nCL %s\n Cloning current hmms to produce new set\n", fn.c_str());
+  const std::vector<HmmListEntry> list = read_list(fn, "CloneCommand");
+  clone_to_list(hs_, list);
+}
+
+// LS: HTK's LoadStatsFile: "index name count occ2 occ3 ..." per model.
+void HmmEditor::load_stats(const std::string& file, bool ls_command) {
+  if (ls_command && rep_.tracing(T_BID)) rep_.printf("\nLS %s\n Loading state occupation stats\n", file.c_str());
+  std::string text;
+  try {
+    text = read_file(file, 5010, "InitSource");
+  } catch (HtkError&) {
+    throw HtkError(5010, "InitSource: Cannot open source file " + file)
+        .wrap(7210, "LoadStatsFile: Can't open file " + file);
+  }
+  size_t pos = 0;
+  int lines = 0;
+  long occ_n = 0;
+  double occ_sum = 0.0;
+  auto token = [&](std::string& out) {
+    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
+    if (pos >= text.size()) return false;
+    std::optional<std::string> t = parse_string(text, pos);
+    if (!t) return false;
+    out = *t;
+    return true;
+  };
+  std::string tok;
+  while (token(tok) && parse_long(tok)) {
+    ++lines;
+    std::string name, count;
+    if (!token(name) || !token(count) || !parse_long(count))
+      raise(7250, strf("LoadStatsFile: Format error in file %s line %d", file.c_str(), lines));
+    HmmDef* h = hs_.find_logical(name);
+    if (!h) raise(7251, strf("LoadStatsFile: unknown model %s at line %d", name.c_str(), lines));
+    for (int i = 2; i < h->num_states; ++i) {
+      std::optional<double> x;
+      if (token(tok)) x = parse_double(tok);
+      if (!x)
+        raise(7250, strf("LoadStatsFile: Float format error file %s line %d\n", file.c_str(), lines));
+      const float occ = static_cast<float>(*x);
+      trees_.set_occupation(h->states[i - 1].get(), occ);
+      occ_sum += occ;
+      ++occ_n;
+    }
+  }
+  if (rep_.tracing(T_BID))
+    rep_.printf("  Stats loaded for %d models\n  Mean Occupation Count = %f\n", lines, occ_sum / occ_n);
+  stats_loaded_ = true;
+}
+
+// RO thresh [statsfile]: HTK's RemOutliersCommand.
+void HmmEditor::outliers() {
+  const float t = static_cast<float>(read_float("Outlier Occupancy Threshold", 0.0, 3.40282347e38));
+  trees_.set_outlier_threshold(t);
+  if (rep_.tracing(T_BID)) rep_.printf("RO %.2f ''\n Setting outlier threshold for clustering\n", t);
+  while (pos_ < text_->size() && (*text_)[pos_] != '\n' &&
+         std::isspace(static_cast<unsigned char>((*text_)[pos_])))
+    ++pos_;
+  if (pos_ >= text_->size() || (*text_)[pos_] == '\n') return;
+  const std::string file = read_string("RO stats file name");
+  if (rep_.tracing(T_BID)) rep_.printf(" RO->LS %s\n  and loading state occupation stats\n", file.c_str());
+  if (stats_loaded_) rep_.warning(2655, "RemOutliersCommand: Stats already loaded");
+  else load_stats(file, false);
+}
+
+// QS name {patterns}: HTK's QuestionCommand and LoadQuestion.
+void HmmEditor::question() {
+  TreeQuestion q;
+  q.name = read_string("QS question name");
+  skip_space();
+  const size_t start = pos_;
+  ItemList l = parse_item_list(*text_, pos_, hs_, 'h');
+  const std::string pattern = text_->substr(start, pos_ - start);
+  if (rep_.tracing(0x200)) rep_.printf("\nQS %s %s Define question\n", q.name.c_str(), pattern.c_str());
+  if (l.empty()) {
+    rep_.warning(2631, strf("QuestionCommand: No items for question %s\n", q.name.c_str()));
+    return;
+  }
+  for (const Item& it : l.items) q.models.insert(it.hmm);
+  const size_t close = pattern.rfind('}');
+  size_t p = pattern.find('{') + 1;
+  while (p < close) {
+    while (p < close && std::isspace(static_cast<unsigned char>(pattern[p]))) ++p;
+    std::string pat;
+    if (pattern[p] == '"' || pattern[p] == '\'') {
+      pat = parse_string(pattern, p).value_or("");
+    } else {
+      const size_t e = pattern.find_first_of(" \t\n,.)}", p);
+      pat = pattern.substr(p, e - p);
+      p = e;
+    }
+    while (p < close && std::isspace(static_cast<unsigned char>(pattern[p]))) ++p;
+    if (p < close && pattern[p] != ',') raise(2660, "LoadQuestion: missing , in itemlist");
+    ++p;
+    q.patterns.insert(q.patterns.begin(), pat);
+  }
+  const int refs = static_cast<int>(l.items.size());
+  trees_.add_question(std::move(q));
+  if (rep_.tracing(0x200)) rep_.printf(" QS: Refers to %d of %d models\n", refs, hs_.num_logical());
+}
+
+// TB thresh macro {items}: HTK's TreeBuildCommand.
+void HmmEditor::tree_build(bool in_sequence) {
+  const float thresh = static_cast<float>(read_float("Tree build threshold", 0.0, 3.40282347e38));
+  const std::string mac = read_string("TB macro name");
+  if (rep_.tracing(T_BID | 0xf500)) rep_.printf("\nTB %.2f %s {}\n Tree based clustering\n", thresh, mac.c_str());
+  if (trees_.has_trees() && !in_sequence)
+    raise(2640, "TreeBuildCommand: TB commands must be in sequence");
+  if (!stats_loaded_) raise(2655, "TreeBuildCommand: No stats loaded - use LS command");
+  if (mac.size() > 20)
+    rep_.warning(2639, strf("TreeBuildCommand: %s is rather long for a macro name", mac.c_str()));
+  ItemList l = parse_item_list(*text_, pos_, hs_, ' ');
+  if (l.empty()) {
+    rep_.warning(2631, strf("TreeBuildCommand: No items to cluster for %s\n", mac.c_str()));
+    return;
+  }
+  if (l.type == 'h') raise(7399, "TreeBuildCommand: trees of whole models (type h) are not supported");
+  if (l.type != 's') raise(2640, strf("TreeBuildCommand: Type %c not implemented", l.type));
+  trees_.build(hs_, l, thresh, mac, use_leaf_stats_, rep_);
+}
+
+// ST file: HTK's ShowTreesCommand.
+void HmmEditor::show_trees() {
+  const std::string fn = read_string("ST trees file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nST %s\n Writing current questions/trees to file\n", fn.c_str());
+  write_file_atomic(fn, trees_.format_trees(), 2611);
+}
+
+// AU listfile: HTK's AddUnseenCommand.
+void HmmEditor::add_unseen() {
+  const std::string fn = read_string("AU hmmlist file name");
+  if (rep_.tracing(T_BID | 0x400))
+    rep_.printf("\nAU %s\n Creating HMMset using trees to add unseen triphones\n", fn.c_str());
+  if (!trees_.has_trees()) raise(2662, "AddUnseenCommand: there are no existing trees");
+  const std::vector<HmmListEntry> list = read_list(fn, "AddUnseenCommand");
+  const int old_l = hs_.num_logical(), old_p = hs_.num_physical();
+  trees_.add_unseen(hs_, list, rep_);
+  if (rep_.tracing(T_BID))
+    rep_.printf(" AU: %d Log/%d Phys created from %d Log/%d Phys\n", hs_.num_logical(),
+                hs_.num_physical(), old_l, old_p);
+}
+
+// TR n: HTK's SetTraceCommand (the low four bits).
+void HmmEditor::set_trace() {
+  const int m = read_int("Trace level", 0, 31);
+  if (rep_.tracing(T_BID)) rep_.printf("\nTR %d\n Adjusting trace level\n", m);
+  if (cmd_trace_ < 0) cmd_trace_ = rep_.trace();
+  rep_.set_trace((cmd_trace_ & 0xfff0) | (m & 0xf));
 }
 
 // CO: HTK's CompactCommand: models with the same transition matrix and

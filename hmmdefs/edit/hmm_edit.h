@@ -5,13 +5,24 @@
 //   TI name {items}      tie states, transition matrices, mixtures, means,
 //                        variances into macro `name`
 //   UT {items}           untie
+//   CL listfile          clone the models into those of an HMM list
+//                        (context-dependent models from their base models)
 //   CO listfile          compact identical models, write the new HMM list
 //   RN id                set the <HMMSETID>
+//   LS statsfile         load HERest's -s state occupations
+//   RO thresh [statsfile] outlier threshold for TB (and LS)
+//   QS name {patterns}   define a question for TB
+//   TB thresh root {items} decision-tree clustering of states, tied to
+//                        macros root1, root2, ...
+//   ST treesfile         write the questions and trees
+//   AU listfile          add unseen models of a list, made from the trees
+//   TR n                 set the trace level
 //   SH                   show the set's macros
 // Trace lines (HTK's -T 1 lines of each command) go to the Reporter.
 #pragma once
 #include <string>
 
+#include "hmmdefs/edit/decision_tree.h"
 #include "hmmdefs/model/hmmset.h"
 
 namespace ghtk {
@@ -20,7 +31,10 @@ class Reporter;
 
 class HmmEditor {
  public:
-  HmmEditor(HmmSet& hs, Reporter& rep) : hs_(hs), rep_(rep) {}
+  // use_leaf_stats: HHEd's USELEAFSTATS (TB gives tied states their
+  // cluster's statistics).
+  HmmEditor(HmmSet& hs, Reporter& rep, bool use_leaf_stats = true)
+      : hs_(hs), rep_(rep), use_leaf_stats_(use_leaf_stats) {}
   // Runs every command of an edit script (text; name for messages).
   // HtkError 2650 for an unknown command or a missing blank after it.
   void run_script(const std::string& text, const std::string& name);
@@ -33,6 +47,14 @@ class HmmEditor {
   void tie();
   void untie();
   void compact();
+  void clone();
+  void load_stats(const std::string& file, bool ls_command);
+  void outliers();
+  void question();
+  void tree_build(bool in_sequence);
+  void show_trees();
+  void add_unseen();
+  void set_trace();
   void show();
   void purge_macros();
   int read_int(const char* what, int lo, int hi);
@@ -44,6 +66,10 @@ class HmmEditor {
   Reporter& rep_;
   const std::string* text_ = nullptr;
   size_t pos_ = 0;
+  bool use_leaf_stats_;
+  TreeClustering trees_;
+  bool stats_loaded_ = false;
+  int cmd_trace_ = -1;  // the -T level (HTK cmdTrace), kept by TR
   int show_state_ = -1, show_stream_ = -1, show_mix_ = -1;  // HTK's ShowWhere memory
 };
 

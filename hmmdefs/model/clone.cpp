@@ -33,4 +33,41 @@ StatePtr clone_state(const StateInfo& s) {
   return c;
 }
 
+namespace {
+
+template <class T>
+std::shared_ptr<T> share_or_copy(const std::shared_ptr<T>& p) {
+  if (!p || !p->macro.empty()) return p;
+  return std::make_shared<T>(*p);
+}
+
+MixPdfPtr share_or_copy_pdf(const MixPdfPtr& p) {
+  if (!p || !p->macro.empty()) return p;
+  auto c = std::make_shared<MixPdf>(*p);
+  c->mean = share_or_copy(p->mean);
+  c->var = share_or_copy(p->var);
+  c->inv = share_or_copy(p->inv);
+  return c;
+}
+
+StatePtr share_or_copy_state(const StatePtr& s) {
+  if (!s || !s->macro.empty()) return s;
+  auto c = std::make_shared<StateInfo>(*s);
+  for (StreamElem& se : c->streams)
+    for (MixtureElem& me : se.mix) me.pdf = share_or_copy_pdf(me.pdf);
+  c->weights = share_or_copy(s->weights);
+  c->dur = share_or_copy(s->dur);
+  return c;
+}
+
+}  // namespace
+
+void clone_hmm_shared(const HmmDef& src, HmmDef& tgt) {
+  tgt.num_states = src.num_states;
+  tgt.dur = share_or_copy(src.dur);
+  tgt.trans = share_or_copy(src.trans);
+  tgt.states.assign(src.states.size(), nullptr);
+  for (size_t i = 0; i < src.states.size(); ++i) tgt.states[i] = share_or_copy_state(src.states[i]);
+}
+
 }  // namespace ghtk

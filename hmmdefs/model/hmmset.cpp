@@ -142,6 +142,14 @@ HmmDef& HmmSet::add_hmm(const std::string& logical, const std::string& physical)
   return *hmm;
 }
 
+void HmmSet::swap_models(const HmmSet& list) {
+  for (MacroEntry* m : table_order())
+    if (m->type == 'l' || m->type == 'h') delete_macro(*m);
+  for (const MacroEntry* m : list.table_order())
+    if (m->type == 'l' || m->type == 'h') add_macro(m->type, m->name, 0).hmm = m->hmm;
+  logical_order_ = list.logical_order_;
+}
+
 std::vector<HmmDef*> HmmSet::physical_hmms() {
   std::vector<HmmDef*> out;
   for (MacroEntry* m : table_order())

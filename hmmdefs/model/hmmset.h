@@ -200,6 +200,10 @@ class HmmSet {
   // Creates logical `logical` mapped to physical `physical` (created, not
   // yet loaded, if new). HtkError 7036 on a repeated logical name.
   HmmDef& add_hmm(const std::string& logical, const std::string& physical);
+  // HHEd's CL (SwapLists): every model entry ('l', 'h') of this set is
+  // deleted and those of `list` (a set made from an HMM list, its models
+  // filled in) are added in its table order; the logical order is list's.
+  void swap_models(const HmmSet& list);
   // Logical names in the order they were added (HMM-list order).
   const std::vector<std::string>& logical_names() const { return logical_order_; }
   // Physical models in HTK's table order.

@@ -1,0 +1,81 @@
+// HHEd's context-dependent commands against HTK 3.4.1 on HTKDemo's models
+// (tests/golden/context): CL from monophones with tied structures; RO with
+// stats, QS, TB per phone and state, AU of unseen triphones, CO and ST
+// give HTK's MMF, tied list, trees file and traces byte for byte.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/support/testing.h"
+
+using namespace ghtk::test;
+
+namespace {
+
+std::string context(const std::string& rel) { return source("tests/golden/context/" + rel); }
+
+// A scratch directory with the inputs as `in` and empty output directories
+// named as in commands.txt.
+void setup(const TempDir& d) {
+  run("ln -s " + context("in") + " in && mkdir -p htk/cl htk/tb", d.path());
+}
+
+void expect_same_file(const TempDir& d, const std::string& rel) {
+  EXPECT_EQ(slurp(d / rel), slurp(context(rel))) << rel;
+}
+
+}  // namespace
+
+TEST(HHEdContext, CloneToTriphonesAsHtk) {
+  TempDir d;
+  setup(d);
+  RunResult r = run(tool("HHEd") + " -T 1 -d in/mono -M htk/cl in/cl.hed in/bcplist", d.path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, slurp(context("htk/cl/log")));
+  expect_same_file(d, "htk/cl/newMacros");
+}
+
+TEST(HHEdContext, TreeClusteringAndUnseenTriphonesAsHtk) {
+  TempDir d;
+  setup(d);
+  RunResult r =
+      run(tool("HHEd") + " -T 1 -B -H in/tri.mmf -M htk/tb in/tree.hed in/contDepList", d.path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, slurp(context("htk/tb/log")));
+  for (const char* f : {"htk/tb/tri.mmf", "htk/tb/tiedlist", "htk/tb/trees"}) expect_same_file(d, f);
+}
+
+TEST(HHEdContext, CloneOfAnUnknownBasePhoneIsAnError) {
+  TempDir d;
+  setup(d);
+  spit(d / "list", "X-Y+Z\n");
+  spit(d / "cl.hed", "CL list\n");
+  RunResult r = run(tool("HHEd") + " -d in/mono -M htk/cl cl.hed in/bcplist", d.path());
+  EXPECT_EQ(r.status, 2635 % 256);
+  EXPECT_NE(r.err.find("ERROR [+2635]  FindBaseModel: No Base Model Y for X-Y+Z"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(HHEdContext, TreeBuildingNeedsStats) {
+  TempDir d;
+  setup(d);
+  spit(d / "tb.hed", "QS 'L_C' {C-*}\nTB 5.0 C2_ {(C,*-C+*).state[2]}\n");
+  RunResult r = run(tool("HHEd") + " -H in/tri.mmf -M htk/tb tb.hed in/contDepList", d.path());
+  EXPECT_EQ(r.status, 2655 % 256);
+  EXPECT_NE(r.err.find("ERROR [+2655]  TreeBuildCommand: No stats loaded - use LS command"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(HHEdContext, MissingStatsFileIsHtksError) {
+  TempDir d;
+  setup(d);
+  spit(d / "ls.hed", "LS nosuch\n");
+  RunResult r = run(tool("HHEd") + " -H in/tri.mmf -M htk/tb ls.hed in/contDepList", d.path());
+  EXPECT_EQ(r.status, 7210 % 256);
+  EXPECT_NE(r.err.find("  ERROR [+5010]  InitSource: Cannot open source file nosuch\n"
+                       "  ERROR [+7210]  LoadStatsFile: Can't open file nosuch\n"),
+            std::string::npos)
+      << r.err;
+}
