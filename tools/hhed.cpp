@@ -24,6 +24,7 @@ void print_loaded(const HmmSet& hs, Reporter& r) {
 }  // namespace
 
 void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
+  cfg.mark_seen("HPARM");  // HHEd initialises HParm, as HTK's does
   const MmfConfig mcfg = MmfConfig::from_config(cfg);
   const std::string script = read_file(job.script_file, 2610, "DoEdit");
   HmmSet hs;

@@ -29,7 +29,7 @@ std::string make_fn(const std::string& fn, const std::string& dir, const std::st
 // first file holding models (states, mixtures a file earlier if possible).
 void fix_orphan_macros(HmmSet& hs, const MmfConfig& cfg) {
   int nfiles = static_cast<int>(hs.mmfs.size());
-  int num_macs = 0, num_hmms = 0;
+  int num_macs = hs.num_deleted_orphans(), num_hmms = 0;
   int firsth = nfiles + 1, firsts = nfiles + 1, firstm = nfiles + 1, firstx = nfiles + 1;
   std::vector<MacroEntry*> order = hs.table_order();
   for (MacroEntry* m : order) {

@@ -93,6 +93,13 @@ void HmmSet::delete_macro(MacroEntry& m) {
   order_valid_ = false;
 }
 
+int HmmSet::num_deleted_orphans() const {
+  int n = 0;
+  for (const auto& m : table_)
+    if (m->type == '*' && m->fidx == 0) ++n;
+  return n;
+}
+
 std::vector<MacroEntry*> HmmSet::table_order() {
   if (!order_valid_) {  // renaming keeps an entry's bucket, so only adds and deletes reorder
     order_.clear();

@@ -186,6 +186,9 @@ class HmmSet {
   void rename_macro(MacroEntry& m, const std::string& new_name);
   // Marks the entry deleted (type '*'), as HTK's DeleteMacro.
   void delete_macro(MacroEntry& m);
+  // Deleted entries that belonged to no MMF (HTK keeps them in its table,
+  // and its FixOrphanMacros counts them as macros to home).
+  int num_deleted_orphans() const;
   // All live entries in HTK's table order: bucket 0 up, newest first in a
   // bucket. This is the order HTK writes macros and models in.
   std::vector<MacroEntry*> table_order();

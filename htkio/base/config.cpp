@@ -177,6 +177,12 @@ void Config::set(const std::string& module, const std::string& name, const std::
   entries_.insert(entries_.begin(), e);
 }
 
+void Config::mark_seen(const std::string& module) const {
+  const std::string m = to_upper(module);
+  for (const ConfigEntry& e : entries_)
+    if (e.module.empty() || e.module == m) *e.seen = true;
+}
+
 Config Config::channel(const std::string& channel, const std::string& as) const {
   const std::string c = to_upper(channel), a = to_upper(as);
   Config out;

@@ -54,6 +54,10 @@ class Config {
   long int_or(const std::string& module, const std::string& name, long dflt) const;
   double float_or(const std::string& module, const std::string& name, double dflt) const;
 
+  // HTK's GetConfig(module): every entry of `module` and every global one
+  // counts as seen (for -D), as when an HTK module initialises itself.
+  void mark_seen(const std::string& module) const;
+
   // HTK's SetChannel: the configuration as module `as` sees it when it
   // reads channel `channel`'s entries (HERest -r reads its two data files
   // through channels HPARM1 and HPARM2): `channel:` entries become `as:`

@@ -4,6 +4,7 @@
 // give HTK's MMF, tied list, trees file and traces byte for byte.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "tests/support/testing.h"
@@ -78,4 +79,23 @@ TEST(HHEdContext, MissingStatsFileIsHtksError) {
                        "  ERROR [+7210]  LoadStatsFile: Can't open file nosuch\n"),
             std::string::npos)
       << r.err;
+}
+
+// KEEPDISTINCT: one file per model, and (HTK's FixOrphanMacros counting
+// the models CL deleted) a newMacros holding only the global options; -D
+// shows every entry seen, HHEd having initialised HParm.
+TEST(HHEdContext, CloneKeepingModelsDistinctAsHtk) {
+  TempDir d;
+  setup(d);
+  run("mkdir -p htk/cl_kd", d.path());
+  RunResult r = run(tool("HHEd") + " -D -C in/keepdistinct.conf -d in/mono -M htk/cl_kd "
+                                   "in/cl_only.hed in/bcplist",
+                    d.path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, slurp(context("htk/cl_kd/log")));
+  expect_same_file(d, "htk/cl_kd/newMacros");
+  expect_same_file(d, "htk/cl_kd/C-V+N");
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(d / "htk/cl_kd")) files += e.is_regular_file();
+  EXPECT_EQ(files, 15);  // 14 models and newMacros
 }

@@ -116,7 +116,11 @@ class Source {
     return strf("line %d/col %d/char %zu in %s", line, col, p, origin_.c_str());
   }
 
-  bool was_newline = false;
+  // HTK's Source leaves wasNewline uninitialised until white space is
+  // skipped; HLEd as HTKDemo runs it (-T 1) finds it set, so a script
+  // ending in a command without its newline ("LC" at the end of
+  // edllabs.led) has no arguments rather than a missing one.
+  bool was_newline = true;
 
  private:
   const std::string& t_;

@@ -21,6 +21,15 @@ struct HtkCase {
 
 inline const std::vector<HtkCase>& htk_cases() {
   static const std::vector<HtkCase> cases = {
+      // HTKDemo's edfiles/edllabs.led: a command without its final newline
+      // (HTK: `HLEd -T 1 -l out -n list lc.led a.lab`).
+      {"CommandWithoutFinalNewline",
+       {{"a.lab", "0 100 S\n100 200 C\n200 300 V\n300 400 S\n"}},
+       "LC",
+       "-T 1 -l out -n out/list",
+       "a.lab",
+       {{"out/a.lab", "0 100 S\n100 200 S-C\n200 300 C-V\n300 400 S\n"}, {"out/list", "S\nS-C\nC-V\n"}},
+       "Editing file: a.lab\n   0 adds; 0 deletes; 0 replaces; 2 changes; 0 merges\n"},
       {"ContextsSequencesAndFinds",
        {{"a.lab", "0 100000 sil\n100000 300000 a\n300000 400000 b\n400000 600000 a\n600000 700000 sil\n"},
        {"b.lab", "b\na\na\nc\n"}},
