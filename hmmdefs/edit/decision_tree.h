@@ -51,6 +51,8 @@ class TreeClustering {
   // LS: state occupations (the last value for a shared state).
   void set_occupation(const StateInfo* s, float occ) { occ_[s] = occ; }
   void set_outlier_threshold(float t) { outlier_ = t; }
+  const std::unordered_map<const StateInfo*, float>& occupations() const { return occ_; }
+  float outlier_threshold() const { return outlier_; }
   // TB thresh macro_root {items}: one tree for the items (the same state
   // of models of one base phone); its leaves' states are tied to macros
   // macro_root1.. and, with use_leaf_stats, get the leaves' statistics.

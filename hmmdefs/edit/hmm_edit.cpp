@@ -8,6 +8,7 @@
 #include "hmmdefs/edit/context_models.h"
 #include "hmmdefs/edit/edit_trace.h"
 #include "hmmdefs/edit/mixture_split.h"
+#include "hmmdefs/edit/state_clustering.h"
 #include "hmmdefs/edit/tying.h"
 #include "hmmdefs/mmf/hmmlist.h"
 #include "hmmdefs/model/itemlist.h"
@@ -86,6 +87,8 @@ void HmmEditor::run_script(const std::string& text, const std::string& name) {
     else if (cmd == "RO") outliers();
     else if (cmd == "QS") question();
     else if (cmd == "TB") tree_build(last == "TB");
+    else if (cmd == "TC") cluster(false);
+    else if (cmd == "NC") cluster(true);
     else if (cmd == "ST") show_trees();
     else if (cmd == "AU") add_unseen();
     else if (cmd == "TR") set_trace();
@@ -311,6 +314,38 @@ void HmmEditor::tree_build(bool in_sequence) {
   if (l.type == 'h') raise(7399, "TreeBuildCommand: trees of whole models (type h) are not supported");
   if (l.type != 's') raise(2640, strf("TreeBuildCommand: Type %c not implemented", l.type));
   trees_.build(hs_, l, thresh, mac, use_leaf_stats_, rep_);
+}
+
+// TC thresh macro {items} / NC n macro {items}: HTK's ClusterCommand.
+void HmmEditor::cluster(bool n_clusters) {
+  StateClusterRequest req;
+  if (n_clusters) req.num_clusters = read_int("No. clusters", 1, 2147483647);
+  else req.threshold = static_cast<float>(read_float("Cluster threshold", 0.0, 3.40282347e38));
+  req.macro = read_string(n_clusters ? "NC macro name" : "TC macro name");
+  if (rep_.tracing(T_BID | 0x100)) {
+    if (n_clusters)
+      rep_.printf("\nNC %d %s {}\n Cluster items into N groups\n", req.num_clusters, req.macro.c_str());
+    else
+      rep_.printf("\nTC %.2f %s {}\n Cluster items until threshold exceeded\n", req.threshold,
+                  req.macro.c_str());
+  }
+  if (req.macro.size() > 20)
+    rep_.warning(2639, strf("ClusterCommand: %s is rather long for a macro name", req.macro.c_str()));
+  ItemList l = parse_item_list(*text_, pos_, hs_, ' ');
+  if (l.empty()) {
+    rep_.warning(2631, strf("ClusterCommand: No items to cluster for %s\n", req.macro.c_str()));
+    return;
+  }
+  if (stats_loaded_) req.occupations = &trees_.occupations();
+  req.outlier_threshold = trees_.outlier_threshold();
+  const int items = static_cast<int>(l.items.size());
+  const int clusters = cluster_states(hs_, l, req, rep_);
+  cluster_items_ += items;
+  cluster_total_ += clusters;
+  if (rep_.tracing(T_BID))
+    rep_.printf("\n %cC: Stats %d->%d [%.1f%%] { %d->%d [%.1f%%] total }\n", n_clusters ? 'N' : 'T',
+                items, clusters, clusters * 100.0 / items, cluster_items_, cluster_total_,
+                cluster_total_ * 100.0 / cluster_items_);
 }
 
 // ST file: HTK's ShowTreesCommand.

@@ -14,6 +14,7 @@
 //   QS name {patterns}   define a question for TB
 //   TB thresh root {items} decision-tree clustering of states, tied to
 //                        macros root1, root2, ...
+//   TC thresh name {items}, NC n name {items}  data-driven state clustering
 //   ST treesfile         write the questions and trees
 //   AU listfile          add unseen models of a list, made from the trees
 //   TR n                 set the trace level
@@ -52,6 +53,7 @@ class HmmEditor {
   void outliers();
   void question();
   void tree_build(bool in_sequence);
+  void cluster(bool n_clusters);
   void show_trees();
   void add_unseen();
   void set_trace();
@@ -69,6 +71,7 @@ class HmmEditor {
   bool use_leaf_stats_;
   TreeClustering trees_;
   bool stats_loaded_ = false;
+  int cluster_items_ = 0, cluster_total_ = 0;  // TC/NC totals
   int cmd_trace_ = -1;  // the -T level (HTK cmdTrace), kept by TR
   int show_state_ = -1, show_stream_ = -1, show_mix_ = -1;  // HTK's ShowWhere memory
 };

@@ -1,7 +1,7 @@
 // HHEd's context-dependent commands against HTK 3.4.1 on HTKDemo's models
 // (tests/golden/context): CL from monophones with tied structures; RO with
-// stats, QS, TB per phone and state, AU of unseen triphones, CO and ST
-// give HTK's MMF, tied list, trees file and traces byte for byte.
+// stats, QS, TB per phone and state, AU of unseen triphones, CO and ST,
+// and TC, give HTK's MMF, tied list, trees file and traces byte for byte.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -44,6 +44,19 @@ TEST(HHEdContext, TreeClusteringAndUnseenTriphonesAsHtk) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_EQ(r.out, slurp(context("htk/tb/log")));
   for (const char* f : {"htk/tb/tri.mmf", "htk/tb/tiedlist", "htk/tb/trees"}) expect_same_file(d, f);
+}
+
+// HTKDemo's triTiedState.hed (TC per phone and state) with RO's outlier
+// merging and full traces.
+TEST(HHEdContext, DataDrivenClusteringAsHtk) {
+  TempDir d;
+  setup(d);
+  run("mkdir -p htk/tc", d.path());
+  RunResult r =
+      run(tool("HHEd") + " -T 1 -B -H in/tri.mmf -M htk/tc in/tc.hed in/contDepList", d.path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, slurp(context("htk/tc/log")));
+  expect_same_file(d, "htk/tc/tri.mmf");
 }
 
 TEST(HHEdContext, CloneOfAnUnknownBasePhoneIsAnError) {
