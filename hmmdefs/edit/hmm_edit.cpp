@@ -65,10 +65,15 @@ double HmmEditor::read_float(const char* what, double lo, double hi) {
   return *v;
 }
 
+HmmEditor::HmmEditor(HmmSet& hs, Reporter& rep, bool use_leaf_stats)
+    : hs_(hs), rep_(rep), use_leaf_stats_(use_leaf_stats), cmd_trace_(rep.trace()) {}
+
 void HmmEditor::run_script(const std::string& text, const std::string& name) {
   text_ = &text;
   pos_ = 0;
-  std::string last;
+  // HTK's DoEdit: a TR level holds for the next command (and its
+  // repetitions, with SH and ST in between); then the -T level is back.
+  std::string last, prev;
   for (;;) {
     skip_space();
     if (pos_ + 2 > text.size()) break;
@@ -76,28 +81,36 @@ void HmmEditor::run_script(const std::string& text, const std::string& name) {
     pos_ += 2;
     if (pos_ < text.size() && !std::isspace(static_cast<unsigned char>(text[pos_])))
       raise(2650, strf("DoEdit: White space expected after command %s", cmd.c_str()));
-    if (cmd == "AT") edit_trans(true);
-    else if (cmd == "RT") edit_trans(false);
-    else if (cmd == "MU") mix_up();
-    else if (cmd == "TI") tie();
-    else if (cmd == "UT") untie();
-    else if (cmd == "CO") compact();
-    else if (cmd == "CL") clone();
-    else if (cmd == "LS") load_stats(read_string("LS stats file name"), true);
-    else if (cmd == "RO") outliers();
-    else if (cmd == "QS") question();
-    else if (cmd == "TB") tree_build(last == "TB");
-    else if (cmd == "TC") cluster(false);
-    else if (cmd == "NC") cluster(true);
-    else if (cmd == "ST") show_trees();
-    else if (cmd == "AU") add_unseen();
-    else if (cmd == "TR") set_trace();
-    else if (cmd == "SH") show();
-    else if (cmd == "RN") hs_.opts.hmm_set_id = read_string("RN Rename the HMM Set identifier");
-    else raise(2650, strf("DoEdit: Command %s not recognised (in %s)", cmd.c_str(), name.c_str()));
-    last = cmd;
+    if ((cmd != last && prev != "TR" && cmd != "SH" && cmd != "ST") || cmd == "TR")
+      rep_.set_trace(cmd_trace_);
+    run_command(cmd, last, name);
+    if (cmd != "TR" && cmd != "SH" && cmd != "ST") last = cmd;
+    prev = cmd;
   }
   text_ = nullptr;
+}
+
+void HmmEditor::run_command(const std::string& cmd, const std::string& last, const std::string& name) {
+  if (cmd == "AT") edit_trans(true);
+  else if (cmd == "RT") edit_trans(false);
+  else if (cmd == "MU") mix_up();
+  else if (cmd == "TI") tie();
+  else if (cmd == "UT") untie();
+  else if (cmd == "MM") make_macros();
+  else if (cmd == "CO") compact();
+  else if (cmd == "CL") clone();
+  else if (cmd == "LS") load_stats(read_string("LS stats file name"), true);
+  else if (cmd == "RO") outliers();
+  else if (cmd == "QS") question();
+  else if (cmd == "TB") tree_build(last == "TB");
+  else if (cmd == "TC") cluster(false);
+  else if (cmd == "NC") cluster(true);
+  else if (cmd == "ST") show_trees();
+  else if (cmd == "AU") add_unseen();
+  else if (cmd == "TR") set_trace();
+  else if (cmd == "SH") show();
+  else if (cmd == "RN") hs_.opts.hmm_set_id = read_string("RN Rename the HMM Set identifier");
+  else raise(2650, strf("DoEdit: Command %s not recognised (in %s)", cmd.c_str(), name.c_str()));
 }
 
 // AT/RT: HTK's EditTransMat, in single precision as HTK.
@@ -189,6 +202,37 @@ void HmmEditor::untie() {
     return;
   }
   untie_items(hs_, l, rep_);
+}
+
+// MM name {items}: HTK's MakeIntoMacrosCommand: each item not yet a macro
+// becomes macro name1, name2, ...
+void HmmEditor::make_macros() {
+  const std::string mac = read_string("MM macro name");
+  if (rep_.tracing(T_BID | T_MAC)) rep_.printf("\nMM %s {}\n Make each item into macro\n", mac.c_str());
+  if (mac.size() > 20)
+    rep_.warning(2639, strf("MakeIntoMacrosCommand: %s is rather long for a macro name!", mac.c_str()));
+  ItemList l = parse_item_list(*text_, pos_, hs_, ' ');
+  if (l.type == 'p' || l.type == 'h')
+    raise(2640, "MakeIntoMacros: Cannot convert PDFs or HMMs into macro");
+  int n = 0;
+  for (const Item& it : l.items) {
+    std::string* macro = nullptr;
+    switch (l.type) {
+      case 's': macro = &it.state_info().macro; break;
+      case 'm': macro = &it.mix_elem().pdf->macro; break;
+      case 'u': macro = &it.mix_elem().pdf->mean->macro; break;
+      case 'v': macro = &it.mix_elem().pdf->var->macro; break;
+      case 't': macro = &it.hmm->trans->macro; break;
+      default: raise(7399, strf("MakeIntoMacros: items of type %c are not supported", l.type));
+    }
+    if (!macro->empty()) continue;
+    ItemList one;
+    one.type = l.type;
+    one.items.push_back(it);
+    tie_items(hs_, one, mac + std::to_string(++n), rep_);
+  }
+  if (rep_.tracing(T_BID))
+    rep_.printf(" MM: Made %d ~%c macros for %d items\n", n, l.type, static_cast<int>(l.items.size()));
 }
 
 // CL listfile: HTK's CloneCommand.
@@ -373,7 +417,6 @@ void HmmEditor::add_unseen() {
 void HmmEditor::set_trace() {
   const int m = read_int("Trace level", 0, 31);
   if (rep_.tracing(T_BID)) rep_.printf("\nTR %d\n Adjusting trace level\n", m);
-  if (cmd_trace_ < 0) cmd_trace_ = rep_.trace();
   rep_.set_trace((cmd_trace_ & 0xfff0) | (m & 0xf));
 }
 

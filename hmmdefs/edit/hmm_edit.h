@@ -5,6 +5,7 @@
 //   TI name {items}      tie states, transition matrices, mixtures, means,
 //                        variances into macro `name`
 //   UT {items}           untie
+//   MM name {items}      make each item that is no macro a macro
 //   CL listfile          clone the models into those of an HMM list
 //                        (context-dependent models from their base models)
 //   CO listfile          compact identical models, write the new HMM list
@@ -34,8 +35,7 @@ class HmmEditor {
  public:
   // use_leaf_stats: HHEd's USELEAFSTATS (TB gives tied states their
   // cluster's statistics).
-  HmmEditor(HmmSet& hs, Reporter& rep, bool use_leaf_stats = true)
-      : hs_(hs), rep_(rep), use_leaf_stats_(use_leaf_stats) {}
+  HmmEditor(HmmSet& hs, Reporter& rep, bool use_leaf_stats = true);
   // Runs every command of an edit script (text; name for messages).
   // HtkError 2650 for an unknown command or a missing blank after it.
   void run_script(const std::string& text, const std::string& name);
@@ -49,6 +49,8 @@ class HmmEditor {
   void untie();
   void compact();
   void clone();
+  void make_macros();
+  void run_command(const std::string& cmd, const std::string& last, const std::string& name);
   void load_stats(const std::string& file, bool ls_command);
   void outliers();
   void question();
@@ -72,7 +74,7 @@ class HmmEditor {
   TreeClustering trees_;
   bool stats_loaded_ = false;
   int cluster_items_ = 0, cluster_total_ = 0;  // TC/NC totals
-  int cmd_trace_ = -1;  // the -T level (HTK cmdTrace), kept by TR
+  int cmd_trace_;  // the -T level (HTK cmdTrace)
   int show_state_ = -1, show_stream_ = -1, show_mix_ = -1;  // HTK's ShowWhere memory
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 
 #include "tests/support/testing.h"
@@ -25,38 +26,46 @@ void expect_same_file(const TempDir& d, const std::string& rel) {
   EXPECT_EQ(slurp(d / rel), slurp(context(rel))) << rel;
 }
 
+// Runs `HHEd args` in a scratch directory with the inputs and output
+// directory out (htk/<name>): HTK's log, and HTK's bytes in each file.
+void expect_hhed_as_htk(const std::string& args, const std::string& out,
+                        std::initializer_list<const char*> files) {
+  TempDir d;
+  setup(d);
+  run("mkdir -p " + out, d.path());
+  RunResult r = run(tool("HHEd") + " " + args, d.path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, slurp(context(out + "/log")));
+  for (const char* f : files) expect_same_file(d, out + "/" + f);
+}
+
 }  // namespace
 
 TEST(HHEdContext, CloneToTriphonesAsHtk) {
-  TempDir d;
-  setup(d);
-  RunResult r = run(tool("HHEd") + " -T 1 -d in/mono -M htk/cl in/cl.hed in/bcplist", d.path());
-  ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_EQ(r.out, slurp(context("htk/cl/log")));
-  expect_same_file(d, "htk/cl/newMacros");
+  expect_hhed_as_htk("-T 1 -d in/mono -M htk/cl in/cl.hed in/bcplist", "htk/cl", {"newMacros"});
 }
 
 TEST(HHEdContext, TreeClusteringAndUnseenTriphonesAsHtk) {
-  TempDir d;
-  setup(d);
-  RunResult r =
-      run(tool("HHEd") + " -T 1 -B -H in/tri.mmf -M htk/tb in/tree.hed in/contDepList", d.path());
-  ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_EQ(r.out, slurp(context("htk/tb/log")));
-  for (const char* f : {"htk/tb/tri.mmf", "htk/tb/tiedlist", "htk/tb/trees"}) expect_same_file(d, f);
+  expect_hhed_as_htk("-T 1 -B -H in/tri.mmf -M htk/tb in/tree.hed in/contDepList", "htk/tb",
+                     {"tri.mmf", "tiedlist", "trees"});
 }
 
 // HTKDemo's triTiedState.hed (TC per phone and state) with RO's outlier
 // merging and full traces.
 TEST(HHEdContext, DataDrivenClusteringAsHtk) {
-  TempDir d;
-  setup(d);
-  run("mkdir -p htk/tc", d.path());
-  RunResult r =
-      run(tool("HHEd") + " -T 1 -B -H in/tri.mmf -M htk/tc in/tc.hed in/contDepList", d.path());
-  ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_EQ(r.out, slurp(context("htk/tc/log")));
-  expect_same_file(d, "htk/tc/tri.mmf");
+  expect_hhed_as_htk("-T 1 -B -H in/tri.mmf -M htk/tc in/tc.hed in/contDepList", "htk/tc",
+                     {"tri.mmf"});
+}
+
+TEST(HHEdContext, MakeItemsIntoMacrosAsHtk) {
+  expect_hhed_as_htk("-T 7 -d in/mono -M htk/mm in/mm.hed in/bcplist", "htk/mm", {"newMacros"});
+}
+
+// HTK's DoEdit: TR's level holds while the next command repeats (SH in
+// between) and the -T level is back for the next command.
+TEST(HHEdContext, TraceLevelScopeAsHtk) {
+  expect_hhed_as_htk("-T 1 -B -H in/tri.mmf -M htk/tr in/tr.hed in/contDepList", "htk/tr",
+                     {"tiedlist"});
 }
 
 TEST(HHEdContext, CloneOfAnUnknownBasePhoneIsAnError) {
