@@ -59,7 +59,7 @@ ghtk_room(dict htkio/dict ghtk_slf ghtk_base)
 ghtk_room(model hmmdefs/model ghtk_parm ghtk_labels ghtk_base)
 ghtk_room(mmf hmmdefs/mmf ghtk_model ghtk_base)
 ghtk_room(train hmmdefs/train ghtk_model ghtk_parm ghtk_labels ghtk_base)
-ghtk_room(edit hmmdefs/edit ghtk_mmf ghtk_model ghtk_base)
+ghtk_room(edit hmmdefs/edit ghtk_mmf ghtk_model ghtk_parm ghtk_base)
 # lattice: word networks, their expansion to models, the decoder.
 ghtk_room(wordnet lattice/wordnet ghtk_dict ghtk_slf ghtk_base)
 ghtk_room(network lattice/network ghtk_dict ghtk_slf ghtk_base)

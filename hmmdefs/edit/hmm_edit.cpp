@@ -7,6 +7,7 @@
 
 #include "hmmdefs/edit/context_models.h"
 #include "hmmdefs/edit/edit_trace.h"
+#include "hmmdefs/edit/full_covariance.h"
 #include "hmmdefs/edit/mixture_split.h"
 #include "hmmdefs/edit/state_clustering.h"
 #include "hmmdefs/edit/tying.h"
@@ -17,6 +18,7 @@
 #include "htkio/base/files.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parmkind.h"
 
 namespace ghtk {
 
@@ -97,6 +99,13 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "TI") tie();
   else if (cmd == "UT") untie();
   else if (cmd == "MM") make_macros();
+  else if (cmd == "FC") to_full_covariance(hs_);  // HTK prints nothing
+  else if (cmd == "SK") {
+    const std::string k = read_string("SK sample kind");
+    if (rep_.tracing(T_BID))
+      rep_.printf("\nSK %s\n Set parameter kind of currently loaded HMM set\n", k.c_str());
+    hs_.opts.parm_kind = kind_from_string(k);
+  }
   else if (cmd == "CO") compact();
   else if (cmd == "CL") clone();
   else if (cmd == "LS") load_stats(read_string("LS stats file name"), true);

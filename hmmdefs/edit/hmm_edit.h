@@ -10,6 +10,8 @@
 //                        (context-dependent models from their base models)
 //   CO listfile          compact identical models, write the new HMM list
 //   RN id                set the <HMMSETID>
+//   SK kind              set the parameter kind
+//   FC                   diagonal covariances become full ones
 //   LS statsfile         load HERest's -s state occupations
 //   RO thresh [statsfile] outlier threshold for TB (and LS)
 //   QS name {patterns}   define a question for TB

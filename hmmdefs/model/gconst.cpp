@@ -32,7 +32,7 @@ float log_det(const TriMat& a) {
       }
       l[i * n + j] = sum;
     }
-  for (int j = 0; j < n; ++j) ldet += static_cast<float>(std::log(l[j * n + j]));
+  for (int j = 0; j < n; ++j) ldet = static_cast<float>(ldet + std::log(l[j * n + j]));
   return static_cast<float>(2.0 * ldet);
 }
 

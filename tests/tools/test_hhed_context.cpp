@@ -61,6 +61,11 @@ TEST(HHEdContext, MakeItemsIntoMacrosAsHtk) {
   expect_hhed_as_htk("-T 7 -d in/mono -M htk/mm in/mm.hed in/bcplist", "htk/mm", {"newMacros"});
 }
 
+// FC (a ~v macro becomes ~i, gConsts as HTK's CovDet) and SK.
+TEST(HHEdContext, FullCovariancesAndSampleKindAsHtk) {
+  expect_hhed_as_htk("-T 7 -d in/mono -M htk/fc in/fc.hed in/bcplist", "htk/fc", {"newMacros"});
+}
+
 // HTK's DoEdit: TR's level holds while the next command repeats (SH in
 // between) and the -T level is back for the next command.
 TEST(HHEdContext, TraceLevelScopeAsHtk) {
