@@ -1,9 +1,12 @@
 #include "hmmdefs/edit/decision_tree.h"
 
+#include <cctype>
 #include <cmath>
+#include <optional>
 
 #include "hmmdefs/edit/context_models.h"
 #include "hmmdefs/edit/edit_trace.h"
+#include "hmmdefs/edit/token_source.h"
 #include "hmmdefs/edit/tying.h"
 #include "hmmdefs/model/clone.h"
 #include "htkio/base/error.h"
@@ -20,6 +23,31 @@ bool TreeQuestion::matches(const std::string& model_name) const {
   for (const std::string& p : patterns)
     if (pattern_match(model_name, p)) return true;
   return false;
+}
+
+std::vector<std::string> question_patterns(const std::string& pattern) {
+  std::vector<std::string> out;
+  const size_t open = pattern.find('{'), close = pattern.rfind('}');
+  if (open == std::string::npos) raise(2660, "LoadQuestion: no { in itemlist");
+  if (close == std::string::npos || close < open) raise(2660, "LoadQuestion: no } in itemlist");
+  auto space = [&](size_t p) { return std::isspace(static_cast<unsigned char>(pattern[p])); };
+  size_t p = open + 1;
+  while (p < close) {
+    while (p < close && space(p)) ++p;
+    std::string pat;
+    if (pattern[p] == '"' || pattern[p] == '\'') {
+      pat = parse_string(pattern, p).value_or("");
+    } else {
+      const size_t e = pattern.find_first_of(" \t\n,.)}", p);
+      pat = pattern.substr(p, e - p);
+      p = e;
+    }
+    while (p < close && space(p)) ++p;
+    if (p < close && pattern[p] != ',') raise(2660, "LoadQuestion: missing , in itemlist");
+    ++p;
+    out.insert(out.begin(), pat);
+  }
+  return out;
 }
 
 void TreeClustering::add_question(TreeQuestion q) {
@@ -292,6 +320,72 @@ void TreeClustering::build(HmmSet& hs, const ItemList& l, float thresh, const st
                total_items_, total_clust_,
                static_cast<float>(total_clust_) * 100.0f / static_cast<float>(total_items_));
   trees_.push_back(std::move(tree));
+}
+
+
+void TreeClustering::load_trees(const std::string& text, const HmmSet& hs) {
+  TokenSource src{text};
+  std::string info;
+  bool more = src.next(info);
+  const size_t before = questions_.size();
+  while (more && info == "QS") {
+    TreeQuestion q;
+    if (!src.next(q.name)) break;
+    q.patterns = question_patterns(src.line());
+    add_question(std::move(q));
+    more = src.next(info);
+  }
+  if (questions_.size() == before && questions_.empty())
+    raise(2660, "LoadTreesCommand: Questions Expected");
+  auto question = [&](const std::string& name) {
+    for (size_t i = 0; i < questions_.size(); ++i)
+      if (questions_[i].name == name) return static_cast<int>(i);
+    raise(2661, strf("LoadTree: Question %s not recognised", name.c_str()));
+  };
+  auto macro = [&](const std::string& name) {
+    if (!hs.find_macro('s', name)) raise(2661, strf("LoadTree: Macro %s not recognised", name.c_str()));
+    return name;
+  };
+  for (; more; more = src.next(info)) {
+    DecisionTree tree;
+    const size_t br = info.find('[');
+    if (info.back() != ']' || br == std::string::npos)
+      raise(7399, strf("LoadTree: trees of whole models (%s) are not supported", info.c_str()));
+    tree.base = info.substr(0, br);
+    const auto st = parse_long(info.substr(br + 1, info.size() - br - 2));
+    if (!st) raise(2660, strf("LoadTree: Cannot parse tree state %s", info.c_str()));
+    tree.state = static_cast<int>(*st);
+    tree.nodes.emplace_back();
+    tree.nodes[0].snum = 0;
+    std::string tok;
+    src.next(tok);
+    if (tok != "{") {
+      tree.nodes[0].macro = macro(tok);
+    } else {
+      int nt = 0;
+      while (src.next(tok) && tok != "}") {
+        ++tree.size;
+        const long n = parse_long(tok).value_or(0);
+        std::string qname, no, yes;
+        src.next(qname), src.next(no), src.next(yes);
+        int ni = -1;
+        for (size_t k = 0; k < tree.nodes.size(); ++k)
+          if (tree.nodes[k].snum == -n && tree.nodes[k].yes < 0 && tree.nodes[k].macro.empty())
+            ni = static_cast<int>(k);
+        if (ni < 0) raise(2661, strf("LoadTree: Node %ld not in tree", n));
+        tree.nodes[ni].quest = question(qname);
+        for (const std::string* child : {&yes, &no}) {
+          TreeNode c;
+          c.parent = ni;
+          if (auto num = parse_long(*child)) c.snum = static_cast<int>(-*num);
+          else c.macro = macro(*child), c.snum = --nt;
+          tree.nodes.push_back(c);
+          (child == &yes ? tree.nodes[ni].yes : tree.nodes[ni].no) = static_cast<int>(tree.nodes.size()) - 1;
+        }
+      }
+    }
+    trees_.push_back(std::move(tree));
+  }
 }
 
 std::string TreeClustering::format_trees() const {

@@ -42,6 +42,10 @@ struct DecisionTree {
   std::vector<TreeNode> nodes;  // node 0 is the root
 };
 
+// The patterns of a question's item list "{ a,b,... }" in HTK's order (the
+// last first). HtkError 2660 when they are not separated by commas.
+std::vector<std::string> question_patterns(const std::string& item_list);
+
 class TreeClustering {
  public:
   // QS: HtkError 2661 for a repeated name.
@@ -60,6 +64,9 @@ class TreeClustering {
              bool use_leaf_stats, Reporter& rep);
   // ST: HTK's trees file (questions, then the trees).
   std::string format_trees() const;
+  // LT: questions (patterns only) and trees from a trees file; the leaves'
+  // macros must be in hs. HtkError 2660/2661 on a malformed file.
+  void load_trees(const std::string& text, const HmmSet& hs);
   // AU: the models of `list` become the set's: those it has as they are,
   // the others made by passing their names down the trees. HtkError 2662
   // when a tree or a model of the same base phone is missing.

@@ -10,6 +10,7 @@
 #include "hmmdefs/edit/full_covariance.h"
 #include "hmmdefs/edit/mixture_split.h"
 #include "hmmdefs/edit/state_clustering.h"
+#include "hmmdefs/edit/token_source.h"
 #include "hmmdefs/edit/tying.h"
 #include "hmmdefs/mmf/hmmlist.h"
 #include "hmmdefs/model/itemlist.h"
@@ -115,6 +116,7 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "TC") cluster(false);
   else if (cmd == "NC") cluster(true);
   else if (cmd == "ST") show_trees();
+  else if (cmd == "LT") load_trees();
   else if (cmd == "AU") add_unseen();
   else if (cmd == "TR") set_trace();
   else if (cmd == "SH") show();
@@ -262,18 +264,11 @@ void HmmEditor::load_stats(const std::string& file, bool ls_command) {
     throw HtkError(5010, "InitSource: Cannot open source file " + file)
         .wrap(7210, "LoadStatsFile: Can't open file " + file);
   }
-  size_t pos = 0;
   int lines = 0;
   long occ_n = 0;
   double occ_sum = 0.0;
-  auto token = [&](std::string& out) {
-    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
-    if (pos >= text.size()) return false;
-    std::optional<std::string> t = parse_string(text, pos);
-    if (!t) return false;
-    out = *t;
-    return true;
-  };
+  TokenSource src{text};
+  auto token = [&](std::string& out) { return src.next(out); };
   std::string tok;
   while (token(tok) && parse_long(tok)) {
     ++lines;
@@ -327,23 +322,7 @@ void HmmEditor::question() {
     return;
   }
   for (const Item& it : l.items) q.models.insert(it.hmm);
-  const size_t close = pattern.rfind('}');
-  size_t p = pattern.find('{') + 1;
-  while (p < close) {
-    while (p < close && std::isspace(static_cast<unsigned char>(pattern[p]))) ++p;
-    std::string pat;
-    if (pattern[p] == '"' || pattern[p] == '\'') {
-      pat = parse_string(pattern, p).value_or("");
-    } else {
-      const size_t e = pattern.find_first_of(" \t\n,.)}", p);
-      pat = pattern.substr(p, e - p);
-      p = e;
-    }
-    while (p < close && std::isspace(static_cast<unsigned char>(pattern[p]))) ++p;
-    if (p < close && pattern[p] != ',') raise(2660, "LoadQuestion: missing , in itemlist");
-    ++p;
-    q.patterns.insert(q.patterns.begin(), pat);
-  }
+  q.patterns = question_patterns(pattern);
   const int refs = static_cast<int>(l.items.size());
   trees_.add_question(std::move(q));
   if (rep_.tracing(0x200)) rep_.printf(" QS: Refers to %d of %d models\n", refs, hs_.num_logical());
@@ -406,6 +385,13 @@ void HmmEditor::show_trees() {
   const std::string fn = read_string("ST trees file name");
   if (rep_.tracing(T_BID)) rep_.printf("\nST %s\n Writing current questions/trees to file\n", fn.c_str());
   write_file_atomic(fn, trees_.format_trees(), 2611);
+}
+
+// LT file: HTK's LoadTreesCommand.
+void HmmEditor::load_trees() {
+  const std::string fn = read_string("LT trees files name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nLT %s Loading questions/trees from file\n", fn.c_str());
+  trees_.load_trees(read_file(fn, 2610, "LoadTreesCommand"), hs_);
 }
 
 // AU listfile: HTK's AddUnseenCommand.

@@ -19,6 +19,7 @@
 //                        macros root1, root2, ...
 //   TC thresh name {items}, NC n name {items}  data-driven state clustering
 //   ST treesfile         write the questions and trees
+//   LT treesfile         load questions and trees written by ST
 //   AU listfile          add unseen models of a list, made from the trees
 //   TR n                 set the trace level
 //   SH                   show the set's macros
@@ -59,6 +60,7 @@ class HmmEditor {
   void tree_build(bool in_sequence);
   void cluster(bool n_clusters);
   void show_trees();
+  void load_trees();
   void add_unseen();
   void set_trace();
   void show();

@@ -66,6 +66,12 @@ TEST(HHEdContext, FullCovariancesAndSampleKindAsHtk) {
   expect_hhed_as_htk("-T 7 -d in/mono -M htk/fc in/fc.hed in/bcplist", "htk/fc", {"newMacros"});
 }
 
+// LT of a trees file ST wrote, then AU synthesises the unseen triphones.
+TEST(HHEdContext, LoadedTreesAddUnseenAsHtk) {
+  expect_hhed_as_htk("-T 1 -B -H in/clustered.mmf -M htk/lt in/lt.hed in/contDepList", "htk/lt",
+                     {"clustered.mmf", "tiedlist"});
+}
+
 // HTK's DoEdit: TR's level holds while the next command repeats (SH in
 // between) and the -T level is back for the next command.
 TEST(HHEdContext, TraceLevelScopeAsHtk) {
