@@ -10,6 +10,7 @@
 #include "hmmdefs/edit/full_covariance.h"
 #include "hmmdefs/edit/mixture_split.h"
 #include "hmmdefs/edit/state_clustering.h"
+#include "hmmdefs/edit/stream_split.h"
 #include "hmmdefs/edit/token_source.h"
 #include "hmmdefs/edit/tying.h"
 #include "hmmdefs/mmf/hmmlist.h"
@@ -100,6 +101,8 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "TI") tie();
   else if (cmd == "UT") untie();
   else if (cmd == "MM") make_macros();
+  else if (cmd == "SS") split(false);
+  else if (cmd == "SU") split(true);
   else if (cmd == "FC") to_full_covariance(hs_);  // HTK prints nothing
   else if (cmd == "SK") {
     const std::string k = read_string("SK sample kind");
@@ -244,6 +247,36 @@ void HmmEditor::make_macros() {
   }
   if (rep_.tracing(T_BID))
     rep_.printf(" MM: Made %d ~%c macros for %d items\n", n, l.type, static_cast<int>(l.items.size()));
+}
+
+// SS n / SU n w1 .. wn: HTK's SplitStreamCommand.
+void HmmEditor::split(bool user_widths) {
+  const int S = read_int("No. streams", 2, 4);
+  std::vector<int> widths;
+  if (user_widths)
+    for (int s = 0; s < S; ++s) widths.push_back(read_int("Stream width", 1, hs_.opts.vec_size));
+  if (rep_.tracing(T_BID | T_MAC | 0x80)) {
+    if (user_widths) {
+      rep_.printf("\nSU %d", S);
+      for (int w : widths) rep_.printf(" %d", w);
+      rep_.print("\n splitting into user defined stream widths\n");
+    } else {
+      rep_.printf("SS %d\n splitting into standard stream widths\n", S);
+    }
+  }
+  bool simple = true;
+  if (!user_widths) {
+    if (hs_.opts.num_streams() != 1) raise(2640, "SplitStreamCommand: Cannot split multiple streams");
+    widths = standard_stream_widths(hs_, S, &simple);
+    if (rep_.tracing(T_BID | 0x80)) {
+      rep_.printf(" Calculated %d stream widths: ", S);
+      for (int w : widths) rep_.printf(" %d", w);
+      rep_.print("\n");
+    }
+  }
+  const int n = split_streams(hs_, widths, simple, rep_);
+  if (rep_.tracing(T_BID | 0x80))
+    rep_.printf(" S%c: %d state's stream widths adjusted\n", user_widths ? 'U' : 'S', n);
 }
 
 // CL listfile: HTK's CloneCommand.

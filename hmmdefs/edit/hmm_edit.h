@@ -12,6 +12,7 @@
 //   RN id                set the <HMMSETID>
 //   SK kind              set the parameter kind
 //   FC                   diagonal covariances become full ones
+//   SS n, SU n w1..wn    split into n data streams (standard or given widths)
 //   LS statsfile         load HERest's -s state occupations
 //   RO thresh [statsfile] outlier threshold for TB (and LS)
 //   QS name {patterns}   define a question for TB
@@ -53,6 +54,7 @@ class HmmEditor {
   void compact();
   void clone();
   void make_macros();
+  void split(bool user_widths);
   void run_command(const std::string& cmd, const std::string& last, const std::string& name);
   void load_stats(const std::string& file, bool ls_command);
   void outliers();

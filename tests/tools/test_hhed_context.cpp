@@ -72,6 +72,14 @@ TEST(HHEdContext, LoadedTreesAddUnseenAsHtk) {
                      {"clustered.mmf", "tiedlist"});
 }
 
+// SS: standard widths, the energies gathered into stream 3, the variance
+// floor split too; SU: widths given.
+TEST(HHEdContext, SplitIntoStreamsAsHtk) {
+  expect_hhed_as_htk("-T 1 -H in/vFloors -d in/mono -M htk/ss in/ss.hed in/bcplist 2>&1", "htk/ss",
+                     {"vFloors"});
+  expect_hhed_as_htk("-T 1 -d in/mono -M htk/su in/su.hed in/bcplist", "htk/su", {"newMacros"});
+}
+
 // HTK's DoEdit: TR's level holds while the next command repeats (SH in
 // between) and the -T level is back for the next command.
 TEST(HHEdContext, TraceLevelScopeAsHtk) {
