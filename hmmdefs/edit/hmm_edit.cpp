@@ -103,6 +103,7 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "MM") make_macros();
   else if (cmd == "SS") split(false);
   else if (cmd == "SU") split(true);
+  else if (cmd == "SW") stream_width();
   else if (cmd == "FC") to_full_covariance(hs_);  // HTK prints nothing
   else if (cmd == "SK") {
     const std::string k = read_string("SK sample kind");
@@ -277,6 +278,16 @@ void HmmEditor::split(bool user_widths) {
   const int n = split_streams(hs_, widths, simple, rep_);
   if (rep_.tracing(T_BID | 0x80))
     rep_.printf(" S%c: %d state's stream widths adjusted\n", user_widths ? 'U' : 'S', n);
+}
+
+// SW s n: HTK's SetStreamWidthCommand.
+void HmmEditor::stream_width() {
+  const int s = read_int("Stream", 1, 4);
+  const int n = read_int("Stream width", 1, 2147483647);
+  if (rep_.tracing(T_BID | T_MAC | 0x80)) rep_.printf("\nSW %d %d\n Changing stream width\n", s, n);
+  if (s <= hs_.opts.num_streams() && hs_.opts.swidth[s - 1] == n) return;
+  const int nedit = set_stream_width(hs_, s, n, rep_);
+  if (rep_.tracing(T_BID | 0x80)) rep_.printf(" SW: Stream width changed for %d mixes\n", nedit);
 }
 
 // CL listfile: HTK's CloneCommand.

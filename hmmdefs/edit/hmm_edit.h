@@ -13,6 +13,7 @@
 //   SK kind              set the parameter kind
 //   FC                   diagonal covariances become full ones
 //   SS n, SU n w1..wn    split into n data streams (standard or given widths)
+//   SW s n               set the width of stream s
 //   LS statsfile         load HERest's -s state occupations
 //   RO thresh [statsfile] outlier threshold for TB (and LS)
 //   QS name {patterns}   define a question for TB
@@ -55,6 +56,7 @@ class HmmEditor {
   void clone();
   void make_macros();
   void split(bool user_widths);
+  void stream_width();
   void run_command(const std::string& cmd, const std::string& last, const std::string& name);
   void load_stats(const std::string& file, bool ls_command);
   void outliers();

@@ -53,6 +53,25 @@ std::vector<std::vector<int>> stream_positions(const std::vector<int>& widths, b
   return out;
 }
 
+// HTK's ResizeSVector: cut in place, or padded with pad. A macro that
+// grows is swapped for a new one (SwapMacro) which HTK then purges as
+// unused: the vector stays shared but is written out in full; the
+// variance floor keeps its macro (as a new entry).
+void resize(HmmSet& hs, char type, ParamVec& v, int n, float pad, Reporter& rep) {
+  if (v.size() >= n) {
+    v.v.resize(n);
+    return;
+  }
+  v.v.resize(n, pad);
+  if (v.macro.empty()) return;
+  if (rep.tracing(T_MAC | T_DET)) rep.printf("   Swapping Macro %s to resized vector", v.macro.c_str());
+  MacroEntry* m = hs.find_macro(type, v.macro);
+  VecPtr vec = m->vec;
+  hs.delete_macro(*m);
+  if (starts_with(v.macro, "varFloor")) hs.add_macro(type, v.macro, 0).vec = vec;
+  else v.macro.clear();
+}
+
 }  // namespace
 
 std::vector<int> standard_stream_widths(const HmmSet& hs, int S, bool* simple) {
@@ -163,6 +182,46 @@ int split_streams(HmmSet& hs, const std::vector<int>& widths, bool simple, Repor
       if (rep.tracing(T_DET | T_MAC))
         rep.printf("   varFloor Macro: ~m:%s created [%d]\n", name.c_str(), widths[s]);
     }
+  }
+  return nedit;
+}
+
+int set_stream_width(HmmSet& hs, int s, int n, Reporter& rep) {
+  if (hs.kind == HSetKind::Discrete)
+    raise(2640, "SetStreamWidthCommand: Can only resize continuous and tied systems");
+  int nedit = 0;
+  const HmmDef* last = nullptr;
+  std::unordered_set<const MixPdf*> seen;
+  for (HmmDef* h : hs.physical_hmms())
+    for (int i = 1; i + 1 < h->num_states; ++i) {
+      if (s > static_cast<int>(h->states[i]->streams.size())) continue;
+      for (MixtureElem& me : h->states[i]->streams[s - 1].mix) {
+        MixPdf& mp = *me.pdf;
+        if (!seen.insert(&mp).second) continue;
+        resize(hs, 'u', *mp.mean, n, 0.0f, rep);
+        if (mp.ckind == CovKind::Full)
+          raise(7399, "SetStreamWidthCommand: resizing full covariances is not supported");
+        if (mp.ckind != CovKind::Diag)
+          raise(2640, "SetStreamWidthCommand: Can only resize DIAGC or FULLC");
+        resize(hs, 'v', *mp.var, n, 1.0f, rep);
+        if (rep.tracing(T_SIZ | T_DET)) {
+          if (nedit == 0) rep.print(" For model.state["), last = nullptr;
+          if (last != h) rep.printf("]\n  %12s.state[", h->name.c_str()), last = h;
+          else rep.print(",");
+          rep.printf("%d", i + 1);
+        }
+        ++nedit;
+      }
+    }
+  if (rep.tracing(T_SIZ | T_DET)) rep.print("]\n");
+  if (MacroEntry* f = hs.find_macro('v', strf("varFloor%d", s))) {
+    if (rep.tracing(T_BID)) rep.print(" Resizing varFloor\n");
+    resize(hs, 'v', *f->vec, n, 0.0f, rep);
+  }
+  if (s <= hs.opts.num_streams()) {
+    hs.opts.swidth[s - 1] = n;
+    hs.opts.vec_size = 0;
+    for (int w : hs.opts.swidth) hs.opts.vec_size += w;
   }
   return nedit;
 }

@@ -23,4 +23,10 @@ std::vector<int> standard_stream_widths(const HmmSet& hs, int n, bool* simple);
 // add up to the vector size.
 int split_streams(HmmSet& hs, const std::vector<int>& widths, bool simple, Reporter& rep);
 
+// HHEd's SW s n: stream s (1-based) of every Gaussian gets width n, its
+// means padded with 0 and variances with 1 (or cut), the variance floor
+// padded with 0; returns how many Gaussians. HtkError 7399 for a full
+// covariance (HTK resizes its inverse), 2640 for other kinds.
+int set_stream_width(HmmSet& hs, int s, int n, Reporter& rep);
+
 }  // namespace ghtk

@@ -80,6 +80,13 @@ TEST(HHEdContext, SplitIntoStreamsAsHtk) {
   expect_hhed_as_htk("-T 1 -d in/mono -M htk/su in/su.hed in/bcplist", "htk/su", {"newMacros"});
 }
 
+// SW: means padded with 0, variances with 1; a grown macro is written out
+// in full as HTK's purge leaves it; the variance floor padded with 0.
+TEST(HHEdContext, StreamWidthAsHtk) {
+  expect_hhed_as_htk("-T 7 -H in/vFloors -d in/mono -M htk/sw in/sw.hed in/bcplist 2>&1", "htk/sw",
+                     {"vFloors"});
+}
+
 // HTK's DoEdit: TR's level holds while the next command repeats (SH in
 // between) and the -T level is back for the next command.
 TEST(HHEdContext, TraceLevelScopeAsHtk) {
