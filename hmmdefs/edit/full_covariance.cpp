@@ -33,7 +33,7 @@ void to_full_covariance(HmmSet& hs) {
               MacroEntry* m = hs.find_macro('v', mp.var->macro);
               inv->macro = mp.var->macro;
               hs.delete_macro(*m);
-              hs.add_macro('i', inv->macro, 0).tri = inv;
+              hs.add_macro('i', inv->macro, hs.edit_fidx).tri = inv;
             }
             it = done.emplace(mp.var.get(), inv).first;
           }

@@ -14,6 +14,7 @@
 #include "hmmdefs/edit/token_source.h"
 #include "hmmdefs/edit/tying.h"
 #include "hmmdefs/mmf/hmmlist.h"
+#include "hmmdefs/mmf/mmf.h"
 #include "hmmdefs/model/itemlist.h"
 #include "hmmdefs/model/likelihood.h"
 #include "htkio/base/error.h"
@@ -104,6 +105,7 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "SS") split(false);
   else if (cmd == "SU") split(true);
   else if (cmd == "SW") stream_width();
+  else if (cmd == "UF") use_file();
   else if (cmd == "FC") to_full_covariance(hs_);  // HTK prints nothing
   else if (cmd == "SK") {
     const std::string k = read_string("SK sample kind");
@@ -278,6 +280,14 @@ void HmmEditor::split(bool user_widths) {
   const int n = split_streams(hs_, widths, simple, rep_);
   if (rep_.tracing(T_BID | 0x80))
     rep_.printf(" S%c: %d state's stream widths adjusted\n", user_widths ? 'U' : 'S', n);
+}
+
+// UF file: HTK's UseCommand: new macros go to MMF `file`, saved with the set.
+void HmmEditor::use_file() {
+  const std::string fn = read_string("UF file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nUF %s\n Using MMF file to store new macros", fn.c_str());
+  hs_.edit_fidx = add_mmf(hs_, fn);
+  hs_.mmfs[hs_.edit_fidx - 1].loaded = true;
 }
 
 // SW s n: HTK's SetStreamWidthCommand.
@@ -519,7 +529,7 @@ void HmmEditor::compact() {
       }
     }
   for (auto& [lname, target] : remap) {
-    hs_.add_macro('l', lname, 0).hmm = target;
+    hs_.add_macro('l', lname, hs_.edit_fidx).hmm = target;
     ++target->nuse;
   }
   save_hmm_list(hs_, fn);

@@ -14,6 +14,7 @@
 //   FC                   diagonal covariances become full ones
 //   SS n, SU n w1..wn    split into n data streams (standard or given widths)
 //   SW s n               set the width of stream s
+//   UF file              new macros go to MMF file
 //   LS statsfile         load HERest's -s state occupations
 //   RO thresh [statsfile] outlier threshold for TB (and LS)
 //   QS name {patterns}   define a question for TB
@@ -57,6 +58,7 @@ class HmmEditor {
   void make_macros();
   void split(bool user_widths);
   void stream_width();
+  void use_file();
   void run_command(const std::string& cmd, const std::string& last, const std::string& name);
   void load_stats(const std::string& file, bool ls_command);
   void outliers();

@@ -68,7 +68,7 @@ void resize(HmmSet& hs, char type, ParamVec& v, int n, float pad, Reporter& rep)
   MacroEntry* m = hs.find_macro(type, v.macro);
   VecPtr vec = m->vec;
   hs.delete_macro(*m);
-  if (starts_with(v.macro, "varFloor")) hs.add_macro(type, v.macro, 0).vec = vec;
+  if (starts_with(v.macro, "varFloor")) hs.add_macro(type, v.macro, hs.edit_fidx).vec = vec;
   else v.macro.clear();
 }
 
@@ -178,7 +178,7 @@ int split_streams(HmmSet& hs, const std::vector<int>& widths, bool simple, Repor
       const std::string name = strf("varFloor%d", s + 1);
       VecPtr v = pick(whole, pos[s]);
       v->macro = name;
-      hs.add_macro('v', name, 0).vec = v;
+      hs.add_macro('v', name, hs.edit_fidx).vec = v;
       if (rep.tracing(T_DET | T_MAC))
         rep.printf("   varFloor Macro: ~m:%s created [%d]\n", name.c_str(), widths[s]);
     }

@@ -18,7 +18,7 @@ namespace {
 MacroEntry& new_macro(HmmSet& hs, char t, const std::string& name, std::string& macro_field) {
   if (!macro_field.empty())
     if (MacroEntry* old = hs.find_macro(t, macro_field)) hs.delete_macro(*old);
-  MacroEntry& e = hs.add_macro(t, name, 0);
+  MacroEntry& e = hs.add_macro(t, name, hs.edit_fidx);
   macro_field = name;
   return e;
 }

@@ -153,7 +153,7 @@ void HmmSet::swap_models(const HmmSet& list) {
   for (MacroEntry* m : table_order())
     if (m->type == 'l' || m->type == 'h') delete_macro(*m);
   for (const MacroEntry* m : list.table_order())
-    if (m->type == 'l' || m->type == 'h') add_macro(m->type, m->name, 0).hmm = m->hmm;
+    if (m->type == 'l' || m->type == 'h') add_macro(m->type, m->name, edit_fidx).hmm = m->hmm;
   logical_order_ = list.logical_order_;
 }
 

@@ -169,6 +169,9 @@ class HmmSet {
   HSetKind kind = HSetKind::Plain;
   bool allow_tee = false;     // HTK allowTMods: keep entry->exit transitions
   std::vector<MmfFile> mmfs;
+  // The MMF (fidx) that macros and models made by editing belong to: 0 (a
+  // home is found when saving) unless HHEd's UF names one.
+  int edit_fidx = 0;
 
   // ---- macro table ----
   // Adds an empty entry (the caller sets its pointer and names the

@@ -87,6 +87,12 @@ TEST(HHEdContext, StreamWidthAsHtk) {
                      {"vFloors"});
 }
 
+// UF: what editing makes goes to the file UF names.
+TEST(HHEdContext, UseFileAsHtk) {
+  expect_hhed_as_htk("-T 7 -H in/vFloors -d in/mono -M htk/uf in/uf.hed in/bcplist 2>&1", "htk/uf",
+                     {"vFloors", "extra.mmf"});
+}
+
 // HTK's DoEdit: TR's level holds while the next command repeats (SH in
 // between) and the -T level is back for the next command.
 TEST(HHEdContext, TraceLevelScopeAsHtk) {
