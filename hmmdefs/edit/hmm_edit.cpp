@@ -106,6 +106,7 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "SU") split(true);
   else if (cmd == "SW") stream_width();
   else if (cmd == "UF") use_file();
+  else if (cmd == "RM") remove_means();
   else if (cmd == "FC") to_full_covariance(hs_);  // HTK prints nothing
   else if (cmd == "SK") {
     const std::string k = read_string("SK sample kind");
@@ -288,6 +289,47 @@ void HmmEditor::use_file() {
   if (rep_.tracing(T_BID)) rep_.printf("\nUF %s\n Using MMF file to store new macros", fn.c_str());
   hs_.edit_fidx = add_mmf(hs_, fn);
   hs_.mmfs[hs_.edit_fidx - 1].loaded = true;
+}
+
+// RM file: HTK's RemMeansCommand: the mean of the first state and mixture
+// of the model in `file` is subtracted from every Gaussian's mean (once per
+// Gaussian, so a mean two Gaussians share loses it twice, as in HTK).
+void HmmEditor::remove_means() {
+  const std::string fn = read_string("RM hmm file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nRM %s\n Subracting HMM Mean from HMMSet means\n", fn.c_str());
+  HmmSet one;
+  try {
+    make_one_hmm(one, fn);
+    load_hmm_set(one, "", "", MmfConfig{}, nullptr);
+  } catch (HtkError& e) {
+    e.wrap(2628, "RemMeansCommand: LoadHMMSet failed");
+    throw;
+  }
+  if (hs_.kind == HSetKind::Tied || hs_.kind == HSetKind::Discrete)
+    raise(2640, "RemMeansCommand: HMM is not continuous");
+  if (hs_.opts.num_streams() != one.opts.num_streams())
+    raise(2630, "RemMeansCommand: num streams incompatible");
+  if (hs_.opts.parm_kind != one.opts.parm_kind) raise(2630, "RemMeansCommand: different parameter kinds");
+  const HmmDef& m = *one.find_physical(fn);
+  for (int s = 0; s < hs_.opts.num_streams(); ++s)
+    if (hs_.opts.swidth[s] != one.opts.swidth[s])
+      raise(2630, strf("RemMeansCommand: stream %d different size", s + 1));
+  int nedit = 0;
+  std::unordered_set<const MixPdf*> seen;
+  for (HmmDef* h : hs_.physical_hmms())
+    for (int i = 1; i + 1 < h->num_states; ++i)
+      for (size_t s = 0; s < h->states[i]->streams.size(); ++s)
+        for (MixtureElem& me : h->states[i]->streams[s].mix) {
+          if (!seen.insert(me.pdf.get()).second) continue;
+          const std::vector<float>& src = m.states[1]->streams[s].mix[0].pdf->mean->v;
+          std::vector<float>& tgt = me.pdf->mean->v;
+          if (src.size() != tgt.size())
+            raise(2630, strf("RemMean: vector sizes incompatible %d vs %d", static_cast<int>(src.size()),
+                             static_cast<int>(tgt.size())));
+          for (size_t k = 0; k < src.size(); ++k) tgt[k] -= src[k];
+          ++nedit;
+        }
+  if (rep_.tracing(T_BID | 0x80)) rep_.printf(" RM: Mean subtracted from %d mixes\n", nedit);
 }
 
 // SW s n: HTK's SetStreamWidthCommand.

@@ -15,6 +15,7 @@
 //   SS n, SU n w1..wn    split into n data streams (standard or given widths)
 //   SW s n               set the width of stream s
 //   UF file              new macros go to MMF file
+//   RM hmmfile           subtract that model's first mean from every mean
 //   LS statsfile         load HERest's -s state occupations
 //   RO thresh [statsfile] outlier threshold for TB (and LS)
 //   QS name {patterns}   define a question for TB
@@ -59,6 +60,7 @@ class HmmEditor {
   void split(bool user_widths);
   void stream_width();
   void use_file();
+  void remove_means();
   void run_command(const std::string& cmd, const std::string& last, const std::string& name);
   void load_stats(const std::string& file, bool ls_command);
   void outliers();

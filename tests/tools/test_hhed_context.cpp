@@ -93,6 +93,12 @@ TEST(HHEdContext, UseFileAsHtk) {
                      {"vFloors", "extra.mmf"});
 }
 
+// RM: a model's first mean subtracted from every Gaussian's (a tied mean
+// twice, as HTK).
+TEST(HHEdContext, RemoveMeansAsHtk) {
+  expect_hhed_as_htk("-T 7 -d in/mono -M htk/rm in/rm.hed in/bcplist", "htk/rm", {"newMacros"});
+}
+
 // HTK's DoEdit: TR's level holds while the next command repeats (SH in
 // between) and the -T level is back for the next command.
 TEST(HHEdContext, TraceLevelScopeAsHtk) {
