@@ -6,14 +6,18 @@
 #include <unordered_set>
 
 #include "hmmdefs/edit/edit_trace.h"
+#include "hmmdefs/edit/full_covariance.h"
 #include "hmmdefs/edit/mixture_split.h"
+#include "hmmdefs/edit/stream_split.h"
 #include "hmmdefs/edit/tying.h"
 #include "hmmdefs/mmf/hmmlist.h"
+#include "hmmdefs/mmf/mmf.h"
 #include "hmmdefs/model/itemlist.h"
 #include "hmmdefs/model/likelihood.h"
 #include "htkio/base/error.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parmkind.h"
 
 namespace ghtk {
 
@@ -48,9 +52,15 @@ double HmmEditor::read_float(const char* what, double lo, double hi) {
   return *v;
 }
 
+HmmEditor::HmmEditor(HmmSet& hs, Reporter& rep, bool use_leaf_stats)
+    : hs_(hs), rep_(rep), use_leaf_stats_(use_leaf_stats), cmd_trace_(rep.trace()) {}
+
 void HmmEditor::run_script(const std::string& text, const std::string& name) {
   text_ = &text;
   pos_ = 0;
+  // HTK's DoEdit: a TR level holds for the next command (and its
+  // repetitions, with SH and ST in between); then the -T level is back.
+  std::string last, prev;
   for (;;) {
     skip_space();
     if (pos_ + 2 > text.size()) break;
@@ -58,17 +68,49 @@ void HmmEditor::run_script(const std::string& text, const std::string& name) {
     pos_ += 2;
     if (pos_ < text.size() && !std::isspace(static_cast<unsigned char>(text[pos_])))
       raise(2650, strf("DoEdit: White space expected after command %s", cmd.c_str()));
-    if (cmd == "AT") edit_trans(true);
-    else if (cmd == "RT") edit_trans(false);
-    else if (cmd == "MU") mix_up();
-    else if (cmd == "TI") tie();
-    else if (cmd == "UT") untie();
-    else if (cmd == "CO") compact();
-    else if (cmd == "SH") show();
-    else if (cmd == "RN") hs_.opts.hmm_set_id = read_string("RN Rename the HMM Set identifier");
-    else raise(2650, strf("DoEdit: Command %s not recognised (in %s)", cmd.c_str(), name.c_str()));
+    if ((cmd != last && prev != "TR" && cmd != "SH" && cmd != "ST") || cmd == "TR")
+      rep_.set_trace(cmd_trace_);
+    run_command(cmd, last, name);
+    if (cmd != "TR" && cmd != "SH" && cmd != "ST") last = cmd;
+    prev = cmd;
   }
   text_ = nullptr;
+}
+
+void HmmEditor::run_command(const std::string& cmd, const std::string& last, const std::string& name) {
+  if (cmd == "AT") edit_trans(true);
+  else if (cmd == "RT") edit_trans(false);
+  else if (cmd == "MU") mix_up();
+  else if (cmd == "TI") tie();
+  else if (cmd == "UT") untie();
+  else if (cmd == "MM") make_macros();
+  else if (cmd == "SS") split(false);
+  else if (cmd == "SU") split(true);
+  else if (cmd == "SW") stream_width();
+  else if (cmd == "UF") use_file();
+  else if (cmd == "RM") remove_means();
+  else if (cmd == "FC") to_full_covariance(hs_);  // HTK prints nothing
+  else if (cmd == "SK") {
+    const std::string k = read_string("SK sample kind");
+    if (rep_.tracing(T_BID))
+      rep_.printf("\nSK %s\n Set parameter kind of currently loaded HMM set\n", k.c_str());
+    hs_.opts.parm_kind = kind_from_string(k);
+  }
+  else if (cmd == "CO") compact();
+  else if (cmd == "CL") clone();
+  else if (cmd == "LS") load_stats(read_string("LS stats file name"), true);
+  else if (cmd == "RO") outliers();
+  else if (cmd == "QS") question();
+  else if (cmd == "TB") tree_build(last == "TB");
+  else if (cmd == "TC") cluster(false);
+  else if (cmd == "NC") cluster(true);
+  else if (cmd == "ST") show_trees();
+  else if (cmd == "LT") load_trees();
+  else if (cmd == "AU") add_unseen();
+  else if (cmd == "TR") set_trace();
+  else if (cmd == "SH") show();
+  else if (cmd == "RN") hs_.opts.hmm_set_id = read_string("RN Rename the HMM Set identifier");
+  else raise(2650, strf("DoEdit: Command %s not recognised (in %s)", cmd.c_str(), name.c_str()));
 }
 
 // AT/RT: HTK's EditTransMat, in single precision as HTK.
@@ -162,6 +204,133 @@ void HmmEditor::untie() {
   untie_items(hs_, l, rep_);
 }
 
+// MM name {items}: HTK's MakeIntoMacrosCommand: each item not yet a macro
+// becomes macro name1, name2, ...
+void HmmEditor::make_macros() {
+  const std::string mac = read_string("MM macro name");
+  if (rep_.tracing(T_BID | T_MAC)) rep_.printf("\nMM %s {}\n Make each item into macro\n", mac.c_str());
+  if (mac.size() > 20)
+    rep_.warning(2639, strf("MakeIntoMacrosCommand: %s is rather long for a macro name!", mac.c_str()));
+  ItemList l = parse_item_list(*text_, pos_, hs_, ' ');
+  if (l.type == 'p' || l.type == 'h')
+    raise(2640, "MakeIntoMacros: Cannot convert PDFs or HMMs into macro");
+  int n = 0;
+  for (const Item& it : l.items) {
+    std::string* macro = nullptr;
+    switch (l.type) {
+      case 's': macro = &it.state_info().macro; break;
+      case 'm': macro = &it.mix_elem().pdf->macro; break;
+      case 'u': macro = &it.mix_elem().pdf->mean->macro; break;
+      case 'v': macro = &it.mix_elem().pdf->var->macro; break;
+      case 't': macro = &it.hmm->trans->macro; break;
+      default: raise(7399, strf("MakeIntoMacros: items of type %c are not supported", l.type));
+    }
+    if (!macro->empty()) continue;
+    ItemList one;
+    one.type = l.type;
+    one.items.push_back(it);
+    tie_items(hs_, one, mac + std::to_string(++n), rep_);
+  }
+  if (rep_.tracing(T_BID))
+    rep_.printf(" MM: Made %d ~%c macros for %d items\n", n, l.type, static_cast<int>(l.items.size()));
+}
+
+// SS n / SU n w1 .. wn: HTK's SplitStreamCommand.
+void HmmEditor::split(bool user_widths) {
+  const int S = read_int("No. streams", 2, 4);
+  std::vector<int> widths;
+  if (user_widths)
+    for (int s = 0; s < S; ++s) widths.push_back(read_int("Stream width", 1, hs_.opts.vec_size));
+  if (rep_.tracing(T_BID | T_MAC | 0x80)) {
+    if (user_widths) {
+      rep_.printf("\nSU %d", S);
+      for (int w : widths) rep_.printf(" %d", w);
+      rep_.print("\n splitting into user defined stream widths\n");
+    } else {
+      rep_.printf("SS %d\n splitting into standard stream widths\n", S);
+    }
+  }
+  bool simple = true;
+  if (!user_widths) {
+    if (hs_.opts.num_streams() != 1) raise(2640, "SplitStreamCommand: Cannot split multiple streams");
+    widths = standard_stream_widths(hs_, S, &simple);
+    if (rep_.tracing(T_BID | 0x80)) {
+      rep_.printf(" Calculated %d stream widths: ", S);
+      for (int w : widths) rep_.printf(" %d", w);
+      rep_.print("\n");
+    }
+  }
+  const int n = split_streams(hs_, widths, simple, rep_);
+  if (rep_.tracing(T_BID | 0x80))
+    rep_.printf(" S%c: %d state's stream widths adjusted\n", user_widths ? 'U' : 'S', n);
+}
+
+// UF file: HTK's UseCommand: new macros go to MMF `file`, saved with the set.
+void HmmEditor::use_file() {
+  const std::string fn = read_string("UF file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nUF %s\n Using MMF file to store new macros", fn.c_str());
+  hs_.edit_fidx = add_mmf(hs_, fn);
+  hs_.mmfs[hs_.edit_fidx - 1].loaded = true;
+}
+
+// RM file: HTK's RemMeansCommand: the mean of the first state and mixture
+// of the model in `file` is subtracted from every Gaussian's mean (once per
+// Gaussian, so a mean two Gaussians share loses it twice, as in HTK).
+void HmmEditor::remove_means() {
+  const std::string fn = read_string("RM hmm file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nRM %s\n Subracting HMM Mean from HMMSet means\n", fn.c_str());
+  HmmSet one;
+  try {
+    make_one_hmm(one, fn);
+    load_hmm_set(one, "", "", MmfConfig{}, nullptr);
+  } catch (HtkError& e) {
+    e.wrap(2628, "RemMeansCommand: LoadHMMSet failed");
+    throw;
+  }
+  if (hs_.kind == HSetKind::Tied || hs_.kind == HSetKind::Discrete)
+    raise(2640, "RemMeansCommand: HMM is not continuous");
+  if (hs_.opts.num_streams() != one.opts.num_streams())
+    raise(2630, "RemMeansCommand: num streams incompatible");
+  if (hs_.opts.parm_kind != one.opts.parm_kind) raise(2630, "RemMeansCommand: different parameter kinds");
+  const HmmDef& m = *one.find_physical(fn);
+  for (int s = 0; s < hs_.opts.num_streams(); ++s)
+    if (hs_.opts.swidth[s] != one.opts.swidth[s])
+      raise(2630, strf("RemMeansCommand: stream %d different size", s + 1));
+  int nedit = 0;
+  std::unordered_set<const MixPdf*> seen;
+  for (HmmDef* h : hs_.physical_hmms())
+    for (int i = 1; i + 1 < h->num_states; ++i)
+      for (size_t s = 0; s < h->states[i]->streams.size(); ++s)
+        for (MixtureElem& me : h->states[i]->streams[s].mix) {
+          if (!seen.insert(me.pdf.get()).second) continue;
+          const std::vector<float>& src = m.states[1]->streams[s].mix[0].pdf->mean->v;
+          std::vector<float>& tgt = me.pdf->mean->v;
+          if (src.size() != tgt.size())
+            raise(2630, strf("RemMean: vector sizes incompatible %d vs %d", static_cast<int>(src.size()),
+                             static_cast<int>(tgt.size())));
+          for (size_t k = 0; k < src.size(); ++k) tgt[k] -= src[k];
+          ++nedit;
+        }
+  if (rep_.tracing(T_BID | 0x80)) rep_.printf(" RM: Mean subtracted from %d mixes\n", nedit);
+}
+
+// SW s n: HTK's SetStreamWidthCommand.
+void HmmEditor::stream_width() {
+  const int s = read_int("Stream", 1, 4);
+  const int n = read_int("Stream width", 1, 2147483647);
+  if (rep_.tracing(T_BID | T_MAC | 0x80)) rep_.printf("\nSW %d %d\n Changing stream width\n", s, n);
+  if (s <= hs_.opts.num_streams() && hs_.opts.swidth[s - 1] == n) return;
+  const int nedit = set_stream_width(hs_, s, n, rep_);
+  if (rep_.tracing(T_BID | 0x80)) rep_.printf(" SW: Stream width changed for %d mixes\n", nedit);
+}
+
+// TR n: HTK's SetTraceCommand (the low four bits).
+void HmmEditor::set_trace() {
+  const int m = read_int("Trace level", 0, 31);
+  if (rep_.tracing(T_BID)) rep_.printf("\nTR %d\n Adjusting trace level\n", m);
+  rep_.set_trace((cmd_trace_ & 0xfff0) | (m & 0xf));
+}
+
 // CO: HTK's CompactCommand: models with the same transition matrix and
 // states (or, when means and variances are macros, equivalent states)
 // become one physical model; the new HMM list is written.
@@ -222,7 +391,7 @@ void HmmEditor::compact() {
       }
     }
   for (auto& [lname, target] : remap) {
-    hs_.add_macro('l', lname, 0).hmm = target;
+    hs_.add_macro('l', lname, hs_.edit_fidx).hmm = target;
     ++target->nuse;
   }
   save_hmm_list(hs_, fn);

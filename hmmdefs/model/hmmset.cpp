@@ -93,6 +93,13 @@ void HmmSet::delete_macro(MacroEntry& m) {
   order_valid_ = false;
 }
 
+int HmmSet::num_deleted_orphans() const {
+  int n = 0;
+  for (const auto& m : table_)
+    if (m->type == '*' && m->fidx == 0) ++n;
+  return n;
+}
+
 std::vector<MacroEntry*> HmmSet::table_order() {
   if (!order_valid_) {  // renaming keeps an entry's bucket, so only adds and deletes reorder
     order_.clear();
@@ -140,6 +147,14 @@ HmmDef& HmmSet::add_hmm(const std::string& logical, const std::string& physical)
   add_macro('l', logical, 0).hmm = hmm;
   logical_order_.push_back(logical);
   return *hmm;
+}
+
+void HmmSet::swap_models(const HmmSet& list) {
+  for (MacroEntry* m : table_order())
+    if (m->type == 'l' || m->type == 'h') delete_macro(*m);
+  for (const MacroEntry* m : list.table_order())
+    if (m->type == 'l' || m->type == 'h') add_macro(m->type, m->name, edit_fidx).hmm = m->hmm;
+  logical_order_ = list.logical_order_;
 }
 
 std::vector<HmmDef*> HmmSet::physical_hmms() {

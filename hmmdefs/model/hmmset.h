@@ -169,6 +169,9 @@ class HmmSet {
   HSetKind kind = HSetKind::Plain;
   bool allow_tee = false;     // HTK allowTMods: keep entry->exit transitions
   std::vector<MmfFile> mmfs;
+  // The MMF (fidx) that macros and models made by editing belong to: 0 (a
+  // home is found when saving) unless HHEd's UF names one.
+  int edit_fidx = 0;
 
   // ---- macro table ----
   // Adds an empty entry (the caller sets its pointer and names the
@@ -186,6 +189,9 @@ class HmmSet {
   void rename_macro(MacroEntry& m, const std::string& new_name);
   // Marks the entry deleted (type '*'), as HTK's DeleteMacro.
   void delete_macro(MacroEntry& m);
+  // Deleted entries that belonged to no MMF (HTK keeps them in its table,
+  // and its FixOrphanMacros counts them as macros to home).
+  int num_deleted_orphans() const;
   // All live entries in HTK's table order: bucket 0 up, newest first in a
   // bucket. This is the order HTK writes macros and models in.
   std::vector<MacroEntry*> table_order();
@@ -200,6 +206,10 @@ class HmmSet {
   // Creates logical `logical` mapped to physical `physical` (created, not
   // yet loaded, if new). HtkError 7036 on a repeated logical name.
   HmmDef& add_hmm(const std::string& logical, const std::string& physical);
+  // HHEd's CL (SwapLists): every model entry ('l', 'h') of this set is
+  // deleted and those of `list` (a set made from an HMM list, its models
+  // filled in) are added in its table order; the logical order is list's.
+  void swap_models(const HmmSet& list);
   // Logical names in the order they were added (HMM-list order).
   const std::vector<std::string>& logical_names() const { return logical_order_; }
   // Physical models in HTK's table order.
