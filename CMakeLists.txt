@@ -98,6 +98,8 @@ foreach(src ${TOOL_SOURCES})
 endforeach()
 
 include(cmake/install.cmake)
+# The Python module (when pybind11 and numpy are there).
+add_subdirectory(python)
 if(NOT GHTK_BUILD_TESTS)
   return()
 endif()
@@ -136,3 +138,11 @@ foreach(src ${TEST_SOURCES})
 endforeach()
 
 add_subdirectory(fuzz)
+
+# The Python module's tests (pytest), against the same golden data.
+if(GHTK_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${GHTK_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${GHTK_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;GOLDEN_DIR=${PROJECT_SOURCE_DIR}/tests/golden/grasp")
+endif()
