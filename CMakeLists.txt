@@ -144,5 +144,5 @@ if(GHTK_PYTHON)
   add_test(NAME python.pytest
            COMMAND ${GHTK_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
-    "PYTHONPATH=${GHTK_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;GOLDEN_DIR=${PROJECT_SOURCE_DIR}/tests/golden/grasp")
+    "PYTHONPATH=${GHTK_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;GOLDEN_DIR=${PROJECT_SOURCE_DIR}/tests/golden/grasp;GHTK_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endif()

@@ -20,10 +20,16 @@ endif()
 
 # The module is a shared object, so the static rooms it contains must be
 # position-independent. Only those rooms are built so; the toolchain's
-# default -fPIE code of the others is left as it is.
+# default -fPIE code of the others is left as it is. -fPIC alone would let
+# every global function be interposed by another shared object, and so
+# keep GCC from inlining it within its file; nothing interposes them, and
+# with -fno-semantic-interposition the rooms' code stays as the tools' was.
 set(ghtk_py_rooms ghtk_decoder ghtk_network ghtk_train ghtk_mmf ghtk_model ghtk_parm ghtk_coding
                   ghtk_wave ghtk_labels ghtk_dict ghtk_slf ghtk_base)
 set_target_properties(${ghtk_py_rooms} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(room ${ghtk_py_rooms})
+  target_compile_options(${room} PRIVATE -fno-semantic-interposition)
+endforeach()
 
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(grasphtk ${sources})
