@@ -48,3 +48,9 @@ def test_label_errors(tmp_path):
     with pytest.raises(grasphtk.HtkError) as e:
         grasphtk.write_labels(str(tmp_path / "b.lab"), [(0, 1)])
     assert e.value.code == 6550
+    with pytest.raises(grasphtk.HtkError) as e:
+        grasphtk.write_labels(str(tmp_path / "no" / "b.lab"), [(0, 1, "x")])
+    assert e.value.code == 6511
+    with pytest.raises(grasphtk.HtkError) as e:
+        grasphtk.write_mlf(str(tmp_path / "no" / "b.mlf"), {"b.rec": [(0, 1, "x")]})
+    assert e.value.code == 6511

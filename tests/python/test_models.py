@@ -127,6 +127,10 @@ def test_model_errors(hmm10, tmp_path):
     with pytest.raises(grasphtk.HtkError) as e:
         hmm10.state_log_likelihoods(np.zeros((4, 5)), "PoS")
     assert e.value.code == 8571
+    fresh = grasphtk.load_mmf(str(HTK / "hmm10" / "hmmdefs"), str(HTK / "models.lst"))
+    with pytest.raises(grasphtk.HtkError) as e:
+        fresh.save(str(tmp_path / "no" / "hmmdefs"))
+    assert e.value.code == 7011
     (tmp_path / "full").write_text(FULL_COVARIANCE)
     full = grasphtk.load_mmf(str(tmp_path / "full"), ["m"])
     with pytest.raises(grasphtk.HtkError) as e:

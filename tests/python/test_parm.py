@@ -71,3 +71,6 @@ def test_bad_kind_and_bad_arrays_are_htk_errors(tmp_path):
         grasphtk.write_parm(out, np.zeros((0, 3)), "USER", 100000)
     assert e.value.code == 6352
     assert not (tmp_path / "x.usr").exists()
+    with pytest.raises(grasphtk.HtkError) as e:
+        grasphtk.write_parm(str(tmp_path / "no" / "x.usr"), np.ones((2, 3)), "USER", 100000)
+    assert e.value.code == 6311
