@@ -136,3 +136,29 @@ def test_model_errors(hmm10, tmp_path):
     with pytest.raises(grasphtk.HtkError) as e:
         full.variance("m", 2)
     assert e.value.code == 7020 and "FULLC" in e.value.message
+
+
+def test_state_scores_add_up_to_hvite_alignment(hmm10):
+    # HVite -a -f (align.mlf) scores each state segment as its frames' log
+    # b_j(x) plus the transitions it takes: its self-loops and the one out
+    # (to the next segment's state, or to the exit where the model ends; the
+    # grammar never puts a model after itself).
+    for entry, segments in grasphtk.read_mlf(str(HTK / "align.mlf")).items():
+        x = grasphtk.read_parm(entry[:-len(".rec")] + ".usr").data
+        check_alignment(hmm10, x, segments)
+
+
+def check_alignment(hs, x, segments):
+    states = [re.fullmatch(r"(.+)\[(\d+)\]", s[2]).groups() for s in segments]
+    for k, (start, end, name, score) in enumerate(segments):
+        model, j = states[k][0], int(states[k][1])
+        following = states[k + 1] if k + 1 < len(states) else (None, 0)
+        to = int(following[1]) if following[0] == model else hs.num_states(model)
+        a, b = round(start / 100000), round(end / 100000)  # HTK writes 51800000 as 51799999
+        with np.errstate(divide="ignore"):
+            log_a = np.log(hs.transitions(model))
+        ours = hs.state_log_likelihoods(x[a:b], model)[:, j - 2].astype(np.float64).sum()
+        ours += log_a[j - 1, to - 1]
+        if b - a > 1:
+            ours += (b - a - 1) * log_a[j - 1, j - 1]
+        assert ours == pytest.approx(score, rel=1e-6, abs=1e-3), name
