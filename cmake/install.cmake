@@ -1,7 +1,8 @@
 # cmake --install: the tools (bin/), the room libraries (lib/, exported as
 # GraspHTK::ROOM), their headers (include/grasphtk/ROOM-PATH/*.h), the
 # CMake package (lib/cmake/GraspHTK) and a pkg-config file; cpack makes a
-# Debian package of the same. Included after the rooms and tools exist.
+# Debian package of the same, a man page per tool and (with Doxygen) the
+# API documentation. Included after the rooms and tools exist.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -41,3 +42,32 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "HTK 3.4.1-compatible HMM tools and librar
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libboost-program-options1.74.0, libsndfile1, libeigen3-dev")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)
+
+# A man page per tool, made from its own usage text (cmake/man_page.sh).
+set(man_pages "")
+foreach(tool ${TOOL_TARGETS})
+  set(page ${PROJECT_BINARY_DIR}/man/${tool}.1)
+  add_custom_command(OUTPUT ${page}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
+    COMMAND sh ${PROJECT_SOURCE_DIR}/cmake/man_page.sh ${tool} $<TARGET_FILE:${tool}> ${page}
+    DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/cmake/man_page.sh VERBATIM)
+  list(APPEND man_pages ${page})
+endforeach()
+add_custom_target(man_pages ALL DEPENDS ${man_pages})
+install(FILES ${man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+# API documentation from the public headers: cmake --build build --target
+# docs (build/html/index.html), when Doxygen is installed.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_EXTRACT_ALL YES)
+  set(DOXYGEN_FILE_PATTERNS *.h)
+  set(DOXYGEN_RECURSIVE YES)
+  set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR})
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_WARN_LOGFILE ${PROJECT_BINARY_DIR}/doxygen-warnings.txt)
+  doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/htkio ${PROJECT_SOURCE_DIR}/hmmdefs
+                   ${PROJECT_SOURCE_DIR}/lattice ${PROJECT_SOURCE_DIR}/transcription
+                   ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/grasp
+                   COMMENT "API documentation in ${PROJECT_BINARY_DIR}/html")
+endif()

@@ -53,8 +53,9 @@ class ForwardBackward {
     const fb::FlatSet& set = trainer_.flat();
     for (const fb::FlatModel& fm : set.models) {
       pb::array_t<double> occ(static_cast<pb::ssize_t>(fm.states.size()));
+      // Every stream's block holds the state's occupation: the first one's.
       for (size_t j = 0; j < fm.states.size(); ++j)
-        occ.mutable_data()[j] = ws_->utt.block(set.states[fm.states[j]].acc)[0];
+        occ.mutable_data()[j] = ws_->utt.block(set.stream(fm.states[j], 0).acc)[0];
       a.occupation[pb::str(fm.name)] = occ;
     }
     return a;

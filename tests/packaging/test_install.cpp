@@ -1,4 +1,5 @@
-// cmake --install of this build into a temporary prefix, then a small
+// cmake --install of this build into a temporary prefix (tools, man pages,
+// libraries, headers, package files), then a small
 // program (consumer/) built against it twice, as users would: with
 // find_package(GraspHTK) and with pkg-config; both load the golden models.
 #include <gtest/gtest.h>
@@ -36,6 +37,10 @@ TEST_F(Install, PutsToolsLibrariesHeadersAndPackageInPlace) {
                         "include/grasphtk/hmmdefs/mmf/mmf.h", "include/grasphtk/htkio/base/error.h",
                         "lib/cmake/GraspHTK/GraspHTKConfig.cmake", "lib/pkgconfig/grasphtk.pc"})
     EXPECT_EQ(run("test -f " + (*prefix_ / f)).status, 0) << f;
+  const std::string page = slurp(*prefix_ / "share/man/man1/HVite.1");
+  EXPECT_EQ(page.rfind(".TH HVITE 1", 0), 0u) << page.substr(0, 80);
+  EXPECT_NE(page.find(".B HVite [options] VocabFile HMMList DataFiles..."), std::string::npos);
+  EXPECT_NE(page.find("-N n    Use n threads (GraspHTK)"), std::string::npos);
   RunResult v = run(*prefix_ / "bin/HList" + " -V");
   EXPECT_NE(v.out.find("HTK 3.4.1 compatible"), std::string::npos) << v.out;
 }
