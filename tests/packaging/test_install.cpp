@@ -56,6 +56,14 @@ TEST_F(Install, FindPackageConsumerBuildsAndRuns) {
   EXPECT_EQ(r.out, "17 models, 143 emitting states\n");
 }
 
+// The README's C++ example is this program, word for word.
+TEST(InstallDocs, ReadmeShowsTheConsumerProgram) {
+  EXPECT_NE(slurp(source("README.md")).find("```cpp\n" +
+                                              slurp(source("tests/packaging/consumer/count_models.cpp")) +
+                                              "```"),
+            std::string::npos);
+}
+
 TEST_F(Install, PkgConfigConsumerBuildsAndRuns) {
   TempDir b;
   RunResult c = run("PKG_CONFIG_PATH=" + prefix_->path() + "/lib/pkgconfig c++ -std=c++17 -O0 " +
