@@ -11,6 +11,7 @@
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 
@@ -148,9 +149,7 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   const MmfConfig mcfg = MmfConfig::from_config(cfg);
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
-  for (const std::string& h : job.mmf_files) add_mmf(hs, h);
-  make_hmm_set(hs, job.hmm_list);
-  load_hmm_set(hs, job.hmm_dir, job.hmm_ext, mcfg, &r);
+  load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2321, r);
   EmbeddedTrainer trainer(hs, job.train, r);
   print_header(job, hs, trainer, r);
 

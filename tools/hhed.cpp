@@ -5,6 +5,7 @@
 #include "hmmdefs/edit/hmm_edit.h"
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/files.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 namespace {
@@ -29,9 +30,7 @@ void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
   const std::string script = read_file(job.script_file, 2610, "DoEdit");
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
-  for (const std::string& h : job.mmf_files) add_mmf(hs, h);
-  make_hmm_set(hs, job.hmm_list);
-  load_hmm_set(hs, job.hmm_dir, job.hmm_ext, mcfg, &r);
+  load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2628, r);
   if (r.trace() != 0) print_loaded(hs, r);
   HmmEditor ed(hs, r, cfg.bool_or("HHED", "USELEAFSTATS", true));
   ed.run_script(script, job.script_file);

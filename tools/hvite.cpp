@@ -9,10 +9,25 @@
 #include "htkio/parm/parm_obs.h"
 #include "htkio/slf/slf.h"
 #include "lattice/decoder/decode_labels.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 
 namespace {
+
+// HTK's ReadLattice checks every word against the dictionary as it reads:
+// its errors (8250 malformed SLF, 8251 unknown word) end in HVite's 3210
+// frame, HTK's exit status.
+template <class F>
+auto as_read_lattice(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (HtkError& e) {
+    if (e.code() == 8250 || e.code() == 8251) throw e.wrap(3210, "DoAlignment: ReadLattice failed");
+    throw;
+  }
+}
+
 constexpr int T_TOP = 1;
 
 ParmKind plain_kind(ParmKind k) { return k & ~(HASCRCC | HASCOMPX); }
@@ -53,9 +68,7 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   Impl& im = *impl_;
   const MmfConfig mcfg = MmfConfig::from_config(cfg);
   im.hs.allow_tee = true;  // HVite keeps tee (entry->exit) transitions
-  for (const auto& f : opt.mmfs) add_mmf(im.hs, f);
-  make_hmm_set(im.hs, opt.hmm_list);
-  load_hmm_set(im.hs, opt.hmm_dir, opt.hmm_ext, mcfg, &rep);
+  load_tool_hmm_set(im.hs, {opt.mmfs, opt.hmm_list, opt.hmm_dir, opt.hmm_ext}, mcfg, 3228, rep);
   im.models = std::make_unique<DecoderModels>(im.hs);
   if (rep.tracing(T_TOP))
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
@@ -73,11 +86,12 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   if (!opt.net_file.empty()) {
     if (!file_exists(opt.net_file))
       raise(3210, "DoRecognition: Cannot open Word Net file " + opt.net_file);
-    Lattice lat = read_slf(opt.net_file);
+    Lattice lat = as_read_lattice([&] { return read_slf(opt.net_file); });
     if (rep.tracing(T_TOP))
       rep.printf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
                  static_cast<int>(lat.links.size()));
-    im.net = std::make_unique<Network>(expand_network(lat, im.dict, model_lookup(), im.net_opts));
+    im.net = std::make_unique<Network>(
+        as_read_lattice([&] { return expand_network(lat, im.dict, model_lookup(), im.net_opts); }));
     for (const auto& [code, text] : network_warnings(*im.net)) rep.warning(code, text);
     if (rep.tracing(T_TOP))
       rep.printf("Created network with %d nodes / %d links\n", im.net->num_nodes(),
@@ -118,7 +132,7 @@ void HVite::process_into(const std::string& file, Workspace& ws, FileOutcome& ou
   Lattice lat;
   if (opt_.net_per_file) {
     std::string lfn = make_output_name(file, opt_.lab_in_dir, opt_.lab_in_ext);
-    lat = read_slf(lfn);
+    lat = as_read_lattice([&] { return read_slf(lfn); });
     if (top)
       out.log += strf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
                       static_cast<int>(lat.links.size()));
@@ -134,7 +148,8 @@ void HVite::process_into(const std::string& file, Workspace& ws, FileOutcome& ou
       out.log += strf("Created lattice with %d nodes / %d arcs from label file\n",
                       static_cast<int>(lat.nodes.size()), static_cast<int>(lat.links.size()));
   }
-  Network net = expand_network(lat, impl_->dict, model_lookup(), impl_->net_opts);
+  Network net =
+      as_read_lattice([&] { return expand_network(lat, impl_->dict, model_lookup(), impl_->net_opts); });
   for (const auto& [code, text] : network_warnings(net)) out.log += rep_.warning_line(code, text);
   const Observations obs = read_data(file);
   auto align = [&](double beam, bool restartable) {

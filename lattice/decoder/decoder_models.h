@@ -18,9 +18,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "hmmdefs/model/stream_gaussians.h"
 #include "hmmdefs/model/hmmset.h"
 #include "hmmdefs/model/likelihood.h"
+#include "hmmdefs/model/stream_gaussians.h"
 
 namespace ghtk {
 
