@@ -141,8 +141,9 @@ endforeach()
 
 add_subdirectory(fuzz)
 
-# The Python module's tests (pytest), against the same golden data.
-if(GHTK_PYTHON)
+# The Python module's tests (pytest), against the same golden data; not in
+# sanitizer builds, whose module the plain interpreter cannot load.
+if(GHTK_PYTHON AND NOT GHTK_SANITIZE)
   add_test(NAME python.pytest
            COMMAND ${GHTK_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT

@@ -21,7 +21,12 @@ class Install : public ::testing::Test {
     delete prefix_;
     delete install_error_;
   }
-  void SetUp() override { ASSERT_EQ(*install_error_, ""); }
+  void SetUp() override {
+#ifdef GHTK_SANITIZED
+    GTEST_SKIP() << "a sanitizer build's libraries link only into sanitizer builds";
+#endif
+    ASSERT_EQ(*install_error_, "");
+  }
   static std::string models_args() {
     return " " + golden("htk/hmm10/hmmdefs") + " " + golden("htk/models.lst");
   }
