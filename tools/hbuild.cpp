@@ -6,6 +6,7 @@
 #include "htkio/slf/slf.h"
 #include "lattice/wordnet/bigram_net.h"
 #include "lattice/wordnet/matrix_bigram.h"
+#include "lattice/wordnet/net_check.h"
 #include "lattice/wordnet/net_queries.h"
 #include "lattice/wordnet/word_loop.h"
 #include "lattice/wordnet/word_pair_grammar.h"
@@ -15,14 +16,14 @@ namespace {
 
 Lattice flattened_lattice(const std::string& path, const Dictionary& words) {
   Lattice in;
+  const std::string text = read_file(path, 3010, "LoadLattice ", "Cannot open lattice file");
   try {
-    in = read_slf(path);
+    in = parse_slf(text, path);
+    require_words_in_dict(in, words);
   } catch (HtkError& e) {
     e.wrap(3010, "LoadLattice : ReadLattice failed");
     throw;
   }
-  for (const auto& w : network_words(in))
-    if (!words.find(w)) raise(8251, "ReadLattice: Word " + w + " not in dict");
   return expand_sublattices(in);
 }
 
@@ -34,7 +35,7 @@ Lattice build(const HBuildJob& job, const Dictionary& words, Reporter& r) {
       return flattened_lattice(f, words);
     case HBuildJob::Source::MatrixBigram: {
       if (trace) r.printf("Reading bigram from file %s\n", f.c_str());
-      MatrixBigram bg = parse_matrix_bigram(read_file(f, 8110), f, r);
+      MatrixBigram bg = parse_matrix_bigram(read_source_file(f, 8110, "ReadLModel: Can't open file"), f, r);
       if (trace) r.printf("Converting matrix bigram -> lattice\n");
       return build_matrix_bigram(bg, words, job.start_end ? job.start_end->first : "!ENTER",
                                  job.start_end ? job.start_end->second : "!EXIT",
@@ -48,13 +49,13 @@ Lattice build(const HBuildJob& job, const Dictionary& words, Reporter& r) {
         o.exit = job.start_end->second;
       }
       o.zap_unknown = job.zap_unknown;
-      BackoffBigram lm = parse_arpa_bigram(read_file(f, 8110), f);
+      BackoffBigram lm = parse_arpa_bigram(read_source_file(f, 8110, "ReadLModel: Can't open file"), f);
       if (trace) r.printf("Converting back-off bigram -> lattice\n");
       return build_backoff_bigram(lm, words, o);
     }
     case HBuildJob::Source::WordPair: {
       if (r.trace()) r.printf("Loading word-pair grammar %s\n", f.c_str());
-      WordPairGrammar g = parse_word_pair(read_file(f, 3010), f, words);
+      WordPairGrammar g = parse_word_pair(read_file(f, 3010, "ReadWPGrammar", "Cannot open word-pair grammar file"), f, words);
       if (trace) r.printf("Word-pair grammar %s loaded\n", f.c_str());
       return build_word_pair(g, job.bracket);
     }
@@ -67,19 +68,14 @@ Lattice build(const HBuildJob& job, const Dictionary& words, Reporter& r) {
 }  // namespace
 
 void run_hbuild(const HBuildJob& job, Reporter& r) {
-  Dictionary words;
-  try {
-    words = Dictionary::load(job.word_list);
-  } catch (HtkError& e) {
-    e.wrap(3013, "HBuild: ReadDict failed");
-    throw;
-  }
+  const Dictionary words =
+      with_frame(3013, "HBuild: ReadDict failed", [&] { return Dictionary::load(job.word_list); });
   const Lattice lat = build(job, words, r);
   SlfWriteOptions w;
   w.lm = true;
   w.binary = job.binary;
   if (r.tracing(1)) r.printf("Saving lattice to file %s\n", job.lattice_file.c_str());
-  write_slf(job.lattice_file, lat, w);
+  write_slf(job.lattice_file, lat, w, 3011);
 }
 
 }  // namespace ghtk

@@ -4,13 +4,15 @@
 #include "hmmdefs/train/global_stats.h"
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
+#include "htkio/base/progress.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 
 void run_hcompv(const HCompVJob& job, Reporter& rep) {
-  LoadedModel m = load_trainer_model(job, 2030, "Initialise", rep);
+  LoadedModel m = load_trainer_model(job, 2028, 2030, "Initialise", rep);
   HmmSet& hs = m.hs;
   HmmDef& hmm = *m.hmm;
   if (rep.tracing(1)) {
@@ -26,25 +28,27 @@ void run_hcompv(const HCompVJob& job, Reporter& rep) {
   StreamStats stats(hs, hmm);
   SegmentSource src{job.config, job.labels, job.label};
   DataCheck check{hs.opts.parm_kind, dim, job.model_file, 2050, true, hs.opts.swidth};
+  ProgressLine progress(rep.tool(), static_cast<long>(job.data_files.size()), {&rep});
   for (const std::string& f : job.data_files)
-    visit_segments(
+    progress.file_done(visit_segments(
         f, src, check, [](const SegmentSpan&) { return true; },
         [&](const float* rows, int n) {
           for (int t = 0; t < n; ++t) stats.add(rows + size_t(t) * dim);
-        });
+        }));
   const std::vector<float> floor_base = stats.apply(hmm, job.update_means, job.min_var);
   if (rep.tracing(1)) {
     rep.printf("%ld speech frames accumulated\n", stats.count());
     rep.printf("Updating HMM %sCovariances\n", job.update_means ? "Means and " : "");
   }
   if (!job.out_name.empty()) rename_hmm(hs, hmm, job.out_name);
-  save_hmm_set(hs, job.out_dir, "", "", job.binary, m.mcfg);
+  save_tool_hmm_set(hs, job.out_dir, "", job.binary, m.mcfg, 2011, "SaveModel: SaveHMMSet failed");
   if (rep.tracing(1))
     rep.printf("Output written to directory %s\n",
                job.out_dir.empty() ? "./" : job.out_dir.c_str());
   if (job.floor_scale > 0.0f) {
     const std::string path = join_path(job.out_dir, "vFloors");
-    write_file_atomic(path, format_var_floors(floor_base, hs.opts.swidth, job.floor_scale), 2011);
+    write_file_atomic(path, format_var_floors(floor_base, hs.opts.swidth, job.floor_scale), 2011,
+                      "PutVFloor: cannot create");
     if (rep.tracing(1)) rep.printf("Var floor macros output to file %s\n", path.c_str());
   }
 }
@@ -63,12 +67,13 @@ void run_hcompv_cmv(const CmvJob& job, Reporter& rep) {
   CmvAccumulator acc;
   std::string kind;
   int dim = 0;
+  ProgressLine progress(rep.tool(), static_cast<long>(job.data_files.size()), {&rep});
   for (const std::string& f : job.data_files) {
     std::string spk;
     if (!mask_match(job.speaker_mask, f, &spk))
       raise(2039,
             strf("HCompV: AccGenUtt: speaker pattern matching failure on file: %s\n", f.c_str()));
-    const Observations obs = read_observations(f, *job.config);
+    const Observations obs = read_observations(f, *job.config, 2050, "LoadFile");
     if (has(obs.kind, HASZEROM) && job.flags.find('m') != std::string::npos)
       rep.warning(2021, "HCompV: AccGenUtt: qualifier _Z not appropriate when calculating means!\n");
     if (obs.dim() != dim) {
@@ -78,6 +83,7 @@ void run_hcompv_cmv(const CmvJob& job, Reporter& rep) {
     }
     kind = kind_to_string(obs.kind);
     acc.add(spk, obs);
+    progress.file_done(obs.frames());
   }
   // Every name is made (and every mask checked) before anything is written.
   std::vector<std::pair<std::string, std::string>> files;

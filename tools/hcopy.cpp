@@ -2,6 +2,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/ordered_parallel.h"
+#include "htkio/base/progress.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/waveform_source.h"
@@ -170,7 +171,7 @@ ParmSource Copier::read_source(const std::string& src, bool first) const {
   try {
     return read_parm_source(src, cfg_);
   } catch (HtkError& e) {
-    if (!is_wave_open_failure(e)) throw;
+    if (!is_buffer_open_failure(e)) throw;
     // HTK's frames: HCopy's waveform copy (IsWave) or its coding buffer.
     if (tgt_kind_ == WAVEFORM || tgt_kind_ == ANON)
       throw e.wrap(1013, first ? "OpenWaveFile: OpenWaveInput failed"
@@ -329,6 +330,11 @@ void Copier::copy(std::vector<CopyGroup> groups, int threads) {
   // or not) for the rest, so it runs alone; the rest run on `threads` and
   // are saved in order.
   auto fail = [&](CopyGroup& g) { rep_.print(g.log); };
+  ProgressLine progress(rep_.tool(), static_cast<long>(groups.size()), {&rep_});
+  auto save_done = [&](CopyGroup& g) {
+    save(g);
+    progress.file_done(g.out.frames());
+  };
   CopyGroup& first = groups[0];
   try {
     load_labels(first);
@@ -337,7 +343,7 @@ void Copier::copy(std::vector<CopyGroup> groups, int threads) {
     fail(first);
     throw;
   }
-  save(first);
+  save_done(first);
   tgt_kind_ = first.out.kind;
   first = CopyGroup();
   run_in_order<CopyGroup>(
@@ -345,11 +351,11 @@ void Copier::copy(std::vector<CopyGroup> groups, int threads) {
         g = std::move(groups[i + 1]);
         load_labels(g);
       },
-      [&](int, CopyGroup& g) { make(g); }, [&](CopyGroup& g) { save(g); }, fail);
+      [&](int, CopyGroup& g) { make(g); }, save_done, fail);
 }
 
 void Copier::finish() {
-  if (mlf_) mlf_->commit();
+  if (mlf_) with_frame(1014, "HCopy: Cannot write to MLF", [&] { mlf_->commit(); });
 }
 
 }  // namespace ghtk

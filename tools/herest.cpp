@@ -8,6 +8,7 @@
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
 #include "htkio/base/ordered_parallel.h"
+#include "htkio/base/progress.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
@@ -20,7 +21,7 @@ namespace {
 // A data file as the models see it: read and put in stream order.
 Observations model_observations(const std::string& file, const Config& cfg,
                                 const EmbeddedTrainer& trainer) {
-  Observations obs = read_observations(file, cfg);
+  Observations obs = read_observations(file, cfg, 7350, "HFB");
   to_stream_order(obs.data, obs.kind, trainer.flat().swidth);
   return obs;
 }
@@ -42,8 +43,10 @@ int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& f
     std::exception_ptr label_error;
     std::string log;
     bool skipped = false;
+    long frames = 0;
   };
   int skipped = 0;
+  ProgressLine progress(rep.tool(), static_cast<long>(n), {&rep});
   run_in_order<Item>(
       n, threads,
       // HTK's MLF search remembers where its last hit was, so transcriptions
@@ -71,6 +74,7 @@ int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& f
           return;
         }
         const Observations obs = model_observations(file, align_cfg, trainer);
+        it.frames = obs.frames();
         if (!two_data_files) {
           it.skipped = !trainer.accumulate(*spaces[w], models, obs, file, r);
           return;
@@ -85,6 +89,7 @@ int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& f
         rep.print(it.log);
         rep.flush();
         if (it.skipped) ++skipped;
+        progress.file_done(it.frames);
       },
       [&](Item& it) {
         rep.print(it.log);
@@ -147,6 +152,9 @@ ParmKind update_kind(const HERestJob& job, const Config& cfg, ParmKind current) 
 
 void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   const MmfConfig mcfg = MmfConfig::from_config(cfg);
+  // HTK loads the MLFs while reading its options, before the models.
+  LabelStore labels;
+  if (job.parallel != 0) setup_labels(job, cfg, labels);
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
   load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2321, r);
@@ -154,10 +162,9 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   print_header(job, hs, trainer, r);
 
   if (job.parallel == 0) {
-    for (const std::string& f : job.files) trainer.add_accs(read_file(f, 7110, "LoadAccs"), f);
+    for (const std::string& f : job.files)
+      trainer.add_accs(read_source_file(f, 7110, "LoadAccs: Can't open file"), f);
   } else {
-    LabelStore labels;
-    setup_labels(job, cfg, labels);
     const bool pairs = job.two_data_files;
     if (pairs && job.files.size() % 2 != 0)
       raise(2319, "HERest: Must be even num of training files for single pass training");
@@ -169,7 +176,7 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   }
   if (job.parallel > 0) {
     write_file_atomic(join_path(job.out_dir, strf("HER%d.acc", job.parallel)), trainer.format_accs(),
-                      7111);
+                      7111, "GetDumpFile: cannot open acc dump file");
     return;
   }
   // The statistics are opened (so an unwritable -s fails first, as in HTK)
@@ -177,7 +184,7 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   // neither.
   std::optional<AtomicFile> stats;
   if (!job.stats_file.empty()) {
-    stats.emplace(job.stats_file, 2311);
+    stats.emplace(job.stats_file, 2311, "StatReport: Unable to open stats file");
     stats->write(trainer.format_stats());
   }
   trainer.update(r);

@@ -27,7 +27,7 @@ void print_loaded(const HmmSet& hs, Reporter& r) {
 void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
   cfg.mark_seen("HPARM");  // HHEd initialises HParm, as HTK's does
   const MmfConfig mcfg = MmfConfig::from_config(cfg);
-  const std::string script = read_file(job.script_file, 2610, "DoEdit");
+  const std::string script = read_source_file(job.script_file, 2610, "DoEdit: Can't open file");
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
   load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2628, r);
@@ -37,7 +37,8 @@ void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
   if (r.tracing(7)) r.print("\nSaving new HMM files ...\n");
   ed.finish();
   if (!job.out_mmf.empty()) save_in_one_file(hs, job.out_mmf);
-  save_hmm_set(hs, job.out_dir, job.out_ext, "", job.binary || mcfg.save_binary, mcfg);
+  save_tool_hmm_set(hs, job.out_dir, job.out_ext, job.binary || mcfg.save_binary, mcfg, 2611,
+                    "DoEdit: SaveHMMSet failed");
   if (r.tracing(7)) r.print("Edit Complete\n");
 }
 

@@ -2,6 +2,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 namespace {
@@ -28,19 +29,19 @@ std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HInitJob& job
 }  // namespace
 
 void run_hinit(const HInitJob& job, Reporter& rep) {
-  LoadedModel m = load_trainer_model(job, 2128, "Initialise", rep);
+  LoadedModel m = load_trainer_model(job, 2128, 2128, "Initialise", rep);
   if (rep.trace() > 0) {
     rep.print(header_text(m.hs, *m.hmm, job));
     rep.flush();
   }
   SegmentStore segs(m.hs.opts.vec_size);
-  load_job_segments(job, m.hs, 2150, m.hmm->num_states - 2, segs);
+  load_job_segments(job, m.hs, 2150, m.hmm->num_states - 2, segs, rep);
   if (segs.count() < job.opt.min_seg)
     raise(2121, strf("HInit: Too Few Observation Sequences [%d]", segs.count()));
   if (rep.tracing(1)) rep.printf("%d Observation Sequences Loaded\n", segs.count());
   segmental_kmeans(m.hs, *m.hmm, segs, job.opt, rep);
   if (!job.out_name.empty()) rename_hmm(m.hs, *m.hmm, job.out_name);
-  save_hmm_set(m.hs, job.out_dir, "", "", job.binary, m.mcfg);
+  save_tool_hmm_set(m.hs, job.out_dir, "", job.binary, m.mcfg, 2111, "SaveModel: SaveHMMSet failed");
   if (rep.tracing(1))
     rep.printf("Output written to directory %s\n",
                job.out_dir.empty() ? "current" : job.out_dir.c_str());

@@ -29,15 +29,11 @@ void run_hled(const HLEdJob& job, Reporter& rep) {
   for (const std::string& m : job.mlfs) store.add_mlf(m);
   store.set_options(job.labels);
   EditScript script =
-      parse_edit_script(read_file(job.script_file, 1210, "ReadScript"), job.script_file);
+      parse_edit_script(read_source_file(job.script_file, 1210, "ReadScript: Can't open file"), job.script_file);
   LabelEditOptions eopt = job.edit;
   Dictionary dict;
   if (!job.dict_file.empty()) {
-    try {
-      dict = Dictionary::load(job.dict_file);
-    } catch (HtkError& e) {
-      throw e.wrap(1213, "HLEd: ReadDict failed");
-    }
+    dict = with_frame(1213, "HLEd: ReadDict failed", [&] { return Dictionary::load(job.dict_file); });
     eopt.dict = &dict;
   }
   std::optional<MlfWriter> mlf;
@@ -77,7 +73,7 @@ void run_hled(const HLEdJob& job, Reporter& rep) {
   }
   rep.print(editor.find_totals());
   if (!job.new_labels_file.empty()) write_file_atomic(job.new_labels_file, new_labels, 1211);
-  if (mlf) mlf->commit();
+  if (mlf) with_frame(1214, "HCopy: Cannot write to MLF", [&] { mlf->commit(); });
 }
 
 }  // namespace ghtk

@@ -156,7 +156,7 @@ void list_file(const std::string& file, const ListOptions& opt, const Config& cf
   try {
     src = read_parm_source(file, c);
   } catch (HtkError& e) {
-    if (!is_wave_open_failure(e)) throw;
+    if (!is_buffer_open_failure(e)) throw;
     if (tgt == WAVEFORM || tgt == ANON) throw e.wrap(1113, "ListWavefromFile: OpenWaveInput failed");
     throw add_buffer_frames(e).wrap(1150, "ListParms: Config parameters invalid");
   }

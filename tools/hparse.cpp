@@ -10,7 +10,7 @@ namespace ghtk {
 void run_hparse(const HParseJob& job, Reporter& rep) {
   CompiledGrammar out;
   try {
-    out = compile_grammar(read_file(job.grammar_file, 3110, "InitScan"), job.grammar_file,
+    out = compile_grammar(read_file(job.grammar_file, 3110, "InitScan", "Cannot open Network Defn file"), job.grammar_file,
                           job.grammar, &rep);
   } catch (const GrammarError& e) {
     std::fprintf(stderr, "%s\n", e.caret().c_str());

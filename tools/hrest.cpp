@@ -2,6 +2,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 namespace {
@@ -28,7 +29,7 @@ std::string header_text(const HmmSet& hs, const HmmDef& hmm, const HRestJob& job
 }  // namespace
 
 void run_hrest(const HRestJob& job, Reporter& rep) {
-  LoadedModel m = load_trainer_model(job, 2228, "Initialise1", rep);
+  LoadedModel m = load_trainer_model(job, 2128, 2228, "Initialise1", rep);
   SegmentBaumWelchOptions opt = job.opt;
   // HTK updates shared (~m, ~s) Gaussians only through HERest.
   if (m.hs.kind != HSetKind::Plain) opt.update &= ~unsigned(UpMeans | UpVars);
@@ -37,14 +38,14 @@ void run_hrest(const HRestJob& job, Reporter& rep) {
     rep.flush();
   }
   SegmentStore segs(m.hs.opts.vec_size);
-  load_job_segments(job, m.hs, 2250, opt.reject_short ? m.hmm->num_states - 2 : 1, segs);
+  load_job_segments(job, m.hs, 2250, opt.reject_short ? m.hmm->num_states - 2 : 1, segs, rep);
   if (segs.count() < opt.min_seg)
     raise(2221, strf("HRest: Too Few Training Examples [%d]", segs.count()));
   if (rep.tracing(1))
     rep.printf("%d Examples loaded, Max length = %d, Min length = %d\n", segs.count(),
                segs.max_length(), segs.min_length());
   segment_baum_welch(m.hs, *m.hmm, segs, opt, rep);
-  save_hmm_set(m.hs, job.out_dir, "", "", job.binary, m.mcfg);
+  save_tool_hmm_set(m.hs, job.out_dir, "", job.binary, m.mcfg, 2211, "HRest: SaveHMMSet failed");
 }
 
 }  // namespace ghtk

@@ -13,7 +13,7 @@ void run_hresults(const HResultsJob& job, Reporter& rep) {
   if (job.label_ext) store.set_label_ext(*job.label_ext);
   store.set_options(job.labels);
   ResultsScorer scorer(job.scoring,
-                       parse_label_list(read_file(job.label_list, 3310, "ReadHMMList")), rep);
+                       parse_label_list(read_source_file(job.label_list, 3310, "ReadHMMList: Can't open file")), rep);
   scorer.set_ref_id(job.mlfs.empty() ? job.label_dir : job.mlfs.back());
   long count = 0;
   auto match = [&](const std::string& rec) {

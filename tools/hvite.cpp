@@ -4,6 +4,7 @@
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
 #include "htkio/base/ordered_parallel.h"
+#include "htkio/base/progress.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
@@ -66,22 +67,23 @@ struct HVite::Impl {
 HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
     : opt_(opt), cfg_(cfg), rep_(rep), impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
+  // HTK loads the MLFs while reading its options, before the models.
+  im.labels.set_options(LabelOptions::from_config(cfg));
+  for (const auto& m : opt.mlfs) im.labels.add_mlf(m);
+  if (!opt.lab_in_dir.empty()) im.labels.set_label_dir(opt.lab_in_dir);
+  im.labels.set_label_ext(opt.lab_in_ext);
+  if (!opt.lab_in_format.empty()) im.labels.set_format(opt.lab_in_format);
   const MmfConfig mcfg = MmfConfig::from_config(cfg);
   im.hs.allow_tee = true;  // HVite keeps tee (entry->exit) transitions
   load_tool_hmm_set(im.hs, {opt.mmfs, opt.hmm_list, opt.hmm_dir, opt.hmm_ext}, mcfg, 3228, rep);
   im.models = std::make_unique<DecoderModels>(im.hs);
   if (rep.tracing(T_TOP))
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
-  im.dict = Dictionary::load(opt.dict_file);
+  im.dict = with_frame(3213, "Main: ReadDict failed", [&] { return Dictionary::load(opt.dict_file); });
   im.net_opts = NetworkOptions::from_config(cfg);
   im.out_labels = LabelOptions::from_config(cfg);
   if (!opt.lab_out_format.empty())
     im.out_labels.target_format = label_format_from_string(opt.lab_out_format);
-  im.labels.set_options(LabelOptions::from_config(cfg));
-  for (const auto& m : opt.mlfs) im.labels.add_mlf(m);
-  if (!opt.lab_in_dir.empty()) im.labels.set_label_dir(opt.lab_in_dir);
-  im.labels.set_label_ext(opt.lab_in_ext);
-  if (!opt.lab_in_format.empty()) im.labels.set_format(opt.lab_in_format);
 
   if (!opt.net_file.empty()) {
     if (!file_exists(opt.net_file))
@@ -189,7 +191,7 @@ Decoder& HVite::recognition_decoder(Workspace& ws, double beam) const {
 // The file's observations, checked against the models (HTK's ProcessFile).
 Observations HVite::read_data(const std::string& file) const {
   const DecoderModels& m = *impl_->models;
-  Observations obs = read_observations(file, cfg_);
+  Observations obs = read_observations(file, cfg_, 3250, "ProcessFile");
   if (plain_kind(obs.kind) != plain_kind(m.parm_kind()))
     raise(3231, strf("ProcessFile: Incompatible sample kind %s vs %s",
                      kind_to_string(plain_kind(obs.kind)).c_str(),
@@ -260,6 +262,7 @@ void HVite::set_outputs(const std::string& file, const DecodeResult& res, int64_
 bool HVite::decode(const std::string& file, const Observations& obs, Decoder& dec, double beam,
                    bool restartable, FileOutcome& out) const {
   const bool top = rep_.tracing(T_TOP);
+  out.frames = obs.frames();
   dec.start();
   for (int t = 0; t < obs.frames(); ++t) dec.process(obs.data.row(t).data());
   DecodeResult res = dec.finish(opt_.force_out);
@@ -298,6 +301,7 @@ void HVite::run(const std::vector<std::string>& files) {
   if (!opt_.out_mlf.empty()) mlf = std::make_unique<MlfWriter>(opt_.out_mlf, impl_->out_labels);
   std::vector<std::pair<std::string, Transcription>> label_files;
   std::vector<Workspace> spaces(worker_count(files.size(), opt_.threads));
+  ProgressLine progress(rep_.tool(), static_cast<long>(files.size()), {&rep_, &err_rep});
 
   struct Item {
     const std::string* file = nullptr;
@@ -311,6 +315,7 @@ void HVite::run(const std::vector<std::string>& files) {
         rep_.print(o.log);
         rep_.flush();
         for (const auto& w : o.warnings) err_rep.warning(w.first, w.second);
+        progress.file_done(o.frames);
         if (o.has_lattice) write_file_atomic(o.lattice_name, o.lattice_text, 3211);
         if (!o.has_labels) return;
         if (mlf)

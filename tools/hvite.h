@@ -58,6 +58,7 @@ struct FileOutcome {
   bool has_lattice = false;
   std::string lattice_name, lattice_text;  // -z
   std::vector<std::pair<int, std::string>> warnings;  // (code, text), printed on stderr
+  long frames = 0;                                    // observations decoded
 };
 
 class HVite {

@@ -4,6 +4,7 @@
 
 #include "hmmdefs/train/segment_outp.h"
 #include "htkio/base/error.h"
+#include "htkio/base/progress.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
@@ -41,13 +42,7 @@ void check_data(const std::string& fn, const Observations& obs, const DataCheck&
 int visit_segments(const std::string& data_file, const SegmentSource& src,
                    const DataCheck& check, const SegmentFilter& keep,
                    const std::function<void(const float*, int)>& visit) {
-  Observations obs;
-  try {
-    obs = read_observations(data_file, *src.config);
-  } catch (HtkError& e) {
-    e.wrap(check.code, "LoadFile: Config parameters invalid");
-    throw;
-  }
+  Observations obs = read_observations(data_file, *src.config, check.code, "LoadFile");
   check_data(data_file, obs, check);
   to_stream_order(obs.data, obs.kind, check.swidth);
   const int n = obs.frames();
@@ -71,10 +66,12 @@ int visit_segments(const std::string& data_file, const SegmentSource& src,
   return visited;
 }
 
-LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where, Reporter& rep) {
+LoadedModel load_trainer_model(const TrainJob& job, int load_code, int code, const char* where,
+                               Reporter& rep) {
   LoadedModel m;
   m.mcfg = MmfConfig::from_config(*job.config);
-  m.hs = load_single_hmm(job.mmf_files, job.model_file, m.mcfg, &rep);
+  m.hs = with_frame(load_code, strf("%s: LoadHMMSet failed", where),
+                    [&] { return load_single_hmm(job.mmf_files, job.model_file, m.mcfg, &rep); });
   if (m.hs.kind == HSetKind::Tied || m.hs.kind == HSetKind::Discrete)
     raise(code, strf("%s: only continuous-density models are supported", where));
   m.hmm = m.hs.find_physical(strip_extension(base_name(job.model_file)));
@@ -84,14 +81,15 @@ LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where,
 }
 
 void load_job_segments(const TrainJob& job, const HmmSet& hs, int code, int min_len,
-                       SegmentStore& store) {
+                       SegmentStore& store, Reporter& rep) {
+  ProgressLine progress(rep.tool(), static_cast<long>(job.data_files.size()), {&rep});
   const SegmentSource src{job.config, job.labels, job.label};
   const DataCheck check{hs.opts.parm_kind, hs.opts.vec_size, job.model_file, code, false,
                         hs.opts.swidth};
   for (const std::string& f : job.data_files)
-    visit_segments(
+    progress.file_done(visit_segments(
         f, src, check, [&](const SegmentSpan& sp) { return sp.length() >= min_len; },
-        [&](const float* rows, int n) { store.add(rows, n); });
+        [&](const float* rows, int n) { store.add(rows, n); }));
 }
 
 std::string hmm_profile(const HmmSet& hs, const HmmDef& hmm) {

@@ -76,15 +76,17 @@ struct LoadedModel {
   MmfConfig mcfg;
 };
 
-// Loads job.model_file after the -H files and checks it is a continuous
-// density model with DIAGC or FULLC Gaussians (HtkError `code` otherwise,
-// naming `where`).
-LoadedModel load_trainer_model(const TrainJob& job, int code, const char* where, Reporter& rep);
+// Loads job.model_file after the -H files (a failure ends in the tool's
+// frame "<where>: LoadHMMSet failed", load_code) and checks it is a
+// continuous density model with DIAGC or FULLC Gaussians (HtkError `code`
+// otherwise, naming `where`).
+LoadedModel load_trainer_model(const TrainJob& job, int load_code, int code, const char* where,
+                               Reporter& rep);
 
 // The job's segments with at least min_len frames; data checked as HInit
 // and HRest do, with their error code.
 void load_job_segments(const TrainJob& job, const HmmSet& hs, int code, int min_len,
-                       SegmentStore& store);
+                       SegmentStore& store, Reporter& rep);
 
 // HTK's PrintHMMProfile block (" States   :   2  3 ... (width)" ...).
 std::string hmm_profile(const HmmSet& hs, const HmmDef& hmm);

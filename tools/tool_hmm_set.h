@@ -20,4 +20,10 @@ struct ToolHmmSource {
 void load_tool_hmm_set(HmmSet& hs, const ToolHmmSource& src, const MmfConfig& cfg, int code,
                        Reporter& rep);
 
+// save_hmm_set, a failure ending in the tool's own frame as in HTK (HCompV
+// 2011 and HInit 2111 "SaveModel: SaveHMMSet failed", HRest 2211 "HRest:
+// SaveHMMSet failed", HHEd 2611 "DoEdit: SaveHMMSet failed").
+void save_tool_hmm_set(HmmSet& hs, const std::string& hmm_dir, const std::string& hmm_ext,
+                       bool binary, const MmfConfig& cfg, int code, const char* frame);
+
 }  // namespace ghtk

@@ -34,8 +34,7 @@ std::vector<HmmListEntry> parse_hmm_list(const std::string& text, const std::str
 }
 
 std::vector<HmmListEntry> read_hmm_list(const std::string& path) {
-  if (!file_exists(path)) raise(7010, "InitHMMSet: Can't open list file " + path);
-  return parse_hmm_list(read_file(path, 7010, "InitHMMSet"), path);
+  return parse_hmm_list(read_source_file(path, 7010, "InitHMMSet: Can't open list file"), path);
 }
 
 std::string format_hmm_list(const HmmSet& hs) {
@@ -51,7 +50,7 @@ std::string format_hmm_list(const HmmSet& hs) {
 }
 
 void save_hmm_list(const HmmSet& hs, const std::string& path) {
-  write_file_atomic(path, format_hmm_list(hs), 7011);
+  write_file_atomic(path, format_hmm_list(hs), 7011, "SaveHMMList: Cannot create HMM list file");
 }
 
 }  // namespace ghtk

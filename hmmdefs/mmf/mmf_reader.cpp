@@ -76,15 +76,15 @@ void load_all(HmmSet& hs, const std::string& hmm_dir, const std::string& hmm_ext
   for (size_t i = 0; i < hs.mmfs.size(); ++i) {
     MmfFile& f = hs.mmfs[i];
     if (f.loaded) continue;
-    MmfSource src(f.path, read_file(f.path, 7010, "LoadAllMacros"), cfg.natural_read_order);
+    MmfSource src(f.path, read_source_file(f.path, 7010, "LoadAllMacros: Can't open file"), cfg.natural_read_order);
     MmfParser(hs, src, rep).load_all_macros(static_cast<int>(i) + 1, cfg.allow_others, adopt_models);
     f.loaded = true;
   }
   for (MacroEntry* m : hs.table_order()) {
     if (m->type != 'h' || m->hmm->num_states != 0) continue;
     std::string fn = model_file_name(hmm_dir, m->name, hmm_ext);
-    if (!file_exists(fn)) raise(7010, "LoadHMMSet: Can't find file " + fn);
-    MmfSource src(fn, read_file(fn, 7010, "LoadHMMSet"), cfg.natural_read_order);
+    MmfSource src(fn, read_source_file(fn, 7010, "LoadHMMSet: Can't find file"),
+                  cfg.natural_read_order);
     MmfParser(hs, src, rep).load_model_file(*m->hmm);
   }
   for (MacroEntry* m : hs.table_order())

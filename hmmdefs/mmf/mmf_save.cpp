@@ -87,22 +87,21 @@ void save_hmm_set(HmmSet& hs, const std::string& hmm_dir, const std::string& hmm
   binary = binary || cfg.save_binary;
   // Everything is formatted before anything is written, so a set that
   // cannot be written leaves no file behind.
-  std::vector<std::pair<std::string, std::string>> outputs;
+  struct Output {
+    std::string path, data;
+    const char* failure;
+  };
+  std::vector<Output> outputs;
   for (size_t i = 0; i < hs.mmfs.size(); ++i)
     if (hs.mmfs[i].loaded)
-      outputs.emplace_back(make_fn(hs.mmfs[i].path, hmm_dir, macro_ext),
-                           format_mmf(hs, static_cast<int>(i) + 1, binary, cfg));
+      outputs.push_back({make_fn(hs.mmfs[i].path, hmm_dir, macro_ext),
+                         format_mmf(hs, static_cast<int>(i) + 1, binary, cfg),
+                         "SaveHMMSet: Cannot create MMF file"});
   for (const MacroEntry* m : hs.table_order())
     if (m->type == 'h' && m->fidx == 0)
-      outputs.emplace_back(make_fn(m->name, hmm_dir, hmm_ext), format_hmm_file(hs, *m->hmm, binary, cfg));
-  for (const auto& [path, data] : outputs) {
-    try {
-      write_file_atomic(path, data, 7011);
-    } catch (HtkError& e) {
-      e.wrap(7011, "SaveHMMSet: Cannot create file " + path);
-      throw;
-    }
-  }
+      outputs.push_back({make_fn(m->name, hmm_dir, hmm_ext), format_hmm_file(hs, *m->hmm, binary, cfg),
+                         "SaveHMMSet: Cannot create HMM file"});
+  for (const Output& o : outputs) write_file_atomic(o.path, o.data, 7011, o.failure);
 }
 
 }  // namespace ghtk

@@ -27,6 +27,18 @@ class HtkError : public std::runtime_error {
 
 [[noreturn]] void raise(int code, const std::string& text);
 
+// Runs f(); an HtkError leaving it gets the caller's outer frame, as HTK's
+// tools chain a failed call ("Main: ReadDict failed").
+template <class F>
+auto with_frame(int code, const std::string& text, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (HtkError& e) {
+    e.wrap(code, text);
+    throw;
+  }
+}
+
 // Formats every frame as HTK prints it: "  ERROR [+code]  text" lines, then
 // " FATAL ERROR - Terminating program TOOL".
 std::string format_fatal(const HtkError& e, const std::string& tool);

@@ -15,9 +15,19 @@
 
 namespace ghtk {
 
-std::string read_file(const std::string& path, int code, const char* function) {
+std::string read_file(const std::string& path, int code, const char* function, const char* what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) raise(code, strf("%s: Cannot open file %s", function, path.c_str()));
+  if (!in) raise(code, strf("%s: %s %s", function, what, path.c_str()));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string read_source_file(const std::string& path, int code, const char* failure) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw HtkError(5010, "InitSource: Cannot open source file " + path)
+        .wrap(code, strf("%s %s", failure, path.c_str()));
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -51,7 +61,7 @@ std::string resolve_links(std::string path) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(const std::string& path, int code, const char* function)
+AtomicFile::AtomicFile(const std::string& path, int code, const char* failure)
     : path_(path), code_(code) {
   target_ = resolve_links(path);
   struct stat st;
@@ -61,15 +71,13 @@ AtomicFile::AtomicFile(const std::string& path, int code, const char* function)
     // directly, as HTK writes it; there is nothing to replace.
     fp_ = std::fopen(target_.c_str(), "wb");
     if (!fp_)
-      raise(code, strf("%s: Cannot create output file %s (%s)", function, path.c_str(),
-                       std::strerror(errno)));
+      raise(code, strf("%s %s (%s)", failure, path.c_str(), std::strerror(errno)));
     return;
   }
   std::string templ = target_ + ".tmpXXXXXX";
   int fd = ::mkstemp(templ.data());
   if (fd < 0)
-    raise(code, strf("%s: Cannot create output file %s (%s)", function, path.c_str(),
-                     std::strerror(errno)));
+    raise(code, strf("%s %s (%s)", failure, path.c_str(), std::strerror(errno)));
   tmp_ = templ;
   cleanup_slot_ = register_temp(tmp_);
   // mkstemp makes the file 0600: give it the mode the file has, or the
@@ -117,8 +125,9 @@ void AtomicFile::commit() {
   if (!renamed) raise(code_, strf("WriteFile: Cannot write %s", path_.c_str()));
 }
 
-void write_file_atomic(const std::string& path, const std::string& data, int code) {
-  AtomicFile f(path, code);
+void write_file_atomic(const std::string& path, const std::string& data, int code,
+                       const char* failure) {
+  AtomicFile f(path, code, failure);
   f.write(data);
   f.commit();
 }

@@ -8,8 +8,13 @@
 namespace ghtk {
 
 // Reads a whole file. Throws HtkError(code, "Function: Cannot open ...").
-std::string read_file(const std::string& path, int code = 5010,
-                      const char* function = "ReadFile");
+std::string read_file(const std::string& path, int code = 5010, const char* function = "ReadFile",
+                      const char* what = "Cannot open file");
+// Reads a whole text source (a dictionary, an HMM list, an MMF, an edit
+// script) as HTK's InitSource does: a file that cannot be opened raises
+// HTK's two frames, "InitSource: Cannot open source file <path>" (5010) and
+// "<failure> <path>" (code), e.g. failure "ReadDict: Can't open file".
+std::string read_source_file(const std::string& path, int code, const char* failure);
 bool file_exists(const std::string& path);
 
 // An output file written under "<path>.tmpXXXXXX", flushed to disk and
@@ -19,7 +24,10 @@ bool file_exists(const std::string& path);
 // FIFO or a device (/dev/null) is written directly, as HTK writes it.
 class AtomicFile {
  public:
-  AtomicFile(const std::string& path, int code = 5010, const char* function = "OpenOutput");
+  // A file that cannot be created raises code with "<failure> <path> (<reason>)";
+  // failure is HTK's text for the file, e.g. "SaveBuffer: cannot create file".
+  AtomicFile(const std::string& path, int code = 5010,
+             const char* failure = "OpenOutput: Cannot create output file");
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -38,6 +46,7 @@ class AtomicFile {
 };
 
 // Writes text to path atomically.
-void write_file_atomic(const std::string& path, const std::string& data, int code = 5010);
+void write_file_atomic(const std::string& path, const std::string& data, int code = 5010,
+                       const char* failure = "OpenOutput: Cannot create output file");
 
 }  // namespace ghtk

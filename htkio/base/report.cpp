@@ -3,6 +3,8 @@
 #include <cstdarg>
 #include <cstdlib>
 
+#include "htkio/base/progress.h"
+
 namespace ghtk {
 
 std::string Reporter::warning_line(int code, const std::string& text) const {
@@ -16,8 +18,12 @@ void Reporter::warning(int code, const std::string& text) {
 }
 
 void Reporter::print(const std::string& text) {
-  if (sink_) sink_->append(text);
-  else if (out_) std::fputs(text.c_str(), out_);
+  if (sink_) {
+    sink_->append(text);
+  } else if (out_) {
+    if (progress_) progress_->clear();
+    std::fputs(text.c_str(), out_);
+  }
 }
 
 void Reporter::printf(const char* fmt, ...) {
@@ -35,6 +41,7 @@ void Reporter::printf(const char* fmt, ...) {
       sink_->resize(old + n);
     }
   } else if (out_) {
+    if (progress_) progress_->clear();
     std::vfprintf(out_, fmt, ap);
   }
   va_end(ap);

@@ -6,6 +6,8 @@
 
 namespace ghtk {
 
+class ProgressLine;
+
 class Reporter {
  public:
   explicit Reporter(std::string tool, std::FILE* out = stdout, int trace = 0)
@@ -31,6 +33,8 @@ class Reporter {
     if (out_) std::fflush(out_);
   }
   int warnings() const { return warnings_; }
+  // A progress line on the terminal, cleared before this prints (null: none).
+  void set_progress(ProgressLine* p) { progress_ = p; }
 
  private:
   std::string tool_;
@@ -38,6 +42,7 @@ class Reporter {
   std::string* sink_ = nullptr;
   int trace_;
   int warnings_ = 0;
+  ProgressLine* progress_ = nullptr;
 };
 
 }  // namespace ghtk

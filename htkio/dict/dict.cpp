@@ -40,7 +40,7 @@ std::vector<std::string> line_tokens(std::string_view line, const std::string& w
 }  // namespace
 
 Dictionary Dictionary::load(const std::string& path) {
-  return parse(read_file(path, 8010, "ReadDict"), path);
+  return parse(read_source_file(path, 8010, "ReadDict: Can't open file"), path);
 }
 
 Dictionary Dictionary::parse(const std::string& text, const std::string& origin) {

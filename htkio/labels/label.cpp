@@ -407,7 +407,7 @@ std::string format_label_text(const Transcription& t, const LabelOptions& o) {
 
 void write_label_file(const std::string& path, const Transcription& t, const LabelOptions& o) {
   std::string text = format_label_text(t, o);
-  write_file_atomic(path, text, 6511);
+  write_file_atomic(path, text, 6511, "LSave: Unable to create label file");
 }
 
 }  // namespace ghtk

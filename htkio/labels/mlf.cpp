@@ -197,7 +197,7 @@ LabelStore::LabelStore() : impl_(std::make_unique<Impl>()) {}
 LabelStore::~LabelStore() = default;
 
 void LabelStore::add_mlf(const std::string& path) {
-  std::string text = read_file(path, 6510, "LoadMasterFile");
+  std::string text = read_file(path, 6510, "LoadMasterFile", "cannot open MLF");
   if (text.empty()) raise(6513, "LoadMasterFile: MLF file " + path + " is empty");
   size_t mlf = impl_->texts.size();
   size_t pos = 0;
@@ -347,7 +347,7 @@ void MlfWriter::add(const std::string& entry_name, const Transcription& t) {
 
 void MlfWriter::commit() {
   if (committed_) return;
-  write_file_atomic(path_, text_, 6511);
+  write_file_atomic(path_, text_, 6511, "SaveToMasterfile: Unable to create MLF file");
   committed_ = true;
 }
 

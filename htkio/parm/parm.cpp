@@ -98,7 +98,7 @@ void check_parm_header(const std::string& file, const Config& cfg, int open_code
     read_parm_header(file, cfg);
   } catch (HtkError& e) {
     const std::string name = parse_extname(file).logical;
-    if (e.code() == 6310) throw e.wrap(open_code, "IsWave: cannot open File " + name);
+    if (e.code() == 6310) raise(open_code, "IsWave: cannot open File " + name);
     throw e.wrap(header_code, "IsWave: cannot read HTK Header in File " + name);
   }
 }
@@ -241,6 +241,17 @@ Observations read_observations(const std::string& file, const Config& cfg) {
   ParmKind tgt = target_kind(src.file_kind, cfg);
   if (tgt == src.obs.kind) return std::move(src.obs);  // nothing to convert: no copy
   return source_observations(src, tgt, cfg);
+}
+
+Observations read_observations(const std::string& file, const Config& cfg, int code,
+                               const char* function) {
+  try {
+    return read_observations(file, cfg);
+  } catch (HtkError& e) {
+    if (is_buffer_open_failure(e)) add_buffer_frames(e);
+    e.wrap(code, strf("%s: Config parameters invalid", function));
+    throw;
+  }
 }
 
 }  // namespace ghtk

@@ -110,6 +110,12 @@ Observations source_observations(const ParmSource& src, ParmKind target, const C
 // conversion to target_kind() (waveforms coded on the fly). Also accepts
 // SOURCEFORMAT = CSV (see csv_import.h).
 Observations read_observations(const std::string& file, const Config& cfg);
+// The same for a tool that reports a file it cannot read as HTK's tools
+// report their buffer failing: the buffer's frames (for a file that cannot
+// be opened), then the tool's own (code, "Function: Config parameters
+// invalid", e.g. HVite's 3250 "ProcessFile").
+Observations read_observations(const std::string& file, const Config& cfg, int code,
+                               const char* function);
 
 // Writes as HCopy does: SAVECOMPRESSED, SAVEWITHCRC (default T),
 // NATURALWRITEORDER; obs is already in the target kind (_N is not written,

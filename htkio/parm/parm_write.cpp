@@ -128,7 +128,7 @@ std::string parm_file_bytes(const std::string& file, const Observations& obs, co
 }
 
 void write_parm_bytes(const std::string& file, const std::string& bytes) {
-  AtomicFile f(file, 6311, "SaveBuffer");
+  AtomicFile f(file, 6311, "SaveBuffer: cannot create file");
   f.write(bytes);
   f.commit();
 }

@@ -74,15 +74,16 @@ ParmSource read_waveform_source(const ExtName& x, const std::string& format, con
   return src;
 }
 
-bool is_wave_open_failure(const HtkError& e) {
+bool is_buffer_open_failure(const HtkError& e) {
   const std::string& text = e.frames().back().text;
   return (starts_with(text, "OpenWaveInput:") && e.code() != 6210) ||
-         starts_with(text, "OpenAsChannel:");
+         starts_with(text, "OpenAsChannel:") || e.code() == 6310;
 }
 
 HtkError& add_buffer_frames(HtkError& e) {
-  if (!starts_with(e.frames().back().text, "OpenAsChannel:"))
-    e.wrap(6313, "OpenAsChannel: OpenWaveInput failed");
+  const std::string& text = e.frames().back().text;
+  if (e.code() == 6310) e.wrap(6313, "OpenAsChannel: OpenParmChannel failed");
+  else if (!starts_with(text, "OpenAsChannel:")) e.wrap(6313, "OpenAsChannel: OpenWaveInput failed");
   return e.wrap(6316, "OpenBuffer: OpenAsChannel failed");
 }
 

@@ -23,12 +23,12 @@ namespace ghtk {
 ParmSource read_waveform_source(const ExtName& file, const std::string& format,
                                 const Config& cfg);
 
-// HTK reports a waveform that cannot be opened (HWave's OpenWaveInput
-// failing, but for 6210, or OpenAsChannel refusing the source kind) through
-// its callers' frames; true for such an error.
-bool is_wave_open_failure(const HtkError& e);
-// Adds the frames HParm's buffer puts on such a failure when it codes the
-// waveform (OpenAsChannel 6313, OpenBuffer 6316); the tool adds its own.
+// HTK reports a data file that cannot be opened (a parameter file, HWave's
+// OpenWaveInput failing, but for 6210, or OpenAsChannel refusing the source
+// kind) through its callers' frames; true for such an error.
+bool is_buffer_open_failure(const HtkError& e);
+// Adds the frames HParm's buffer puts on such a failure (OpenAsChannel 6313,
+// OpenBuffer 6316) unless it has them; the tool adds its own.
 HtkError& add_buffer_frames(HtkError& e);
 
 // Codes a WAVEFORM source into `target`'s base kind with its _0 and _E

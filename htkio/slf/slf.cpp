@@ -572,8 +572,8 @@ std::string format_slf(const Lattice& lat, const SlfWriteOptions& opt) {
   return out;
 }
 
-void write_slf(const std::string& path, const Lattice& lat, const SlfWriteOptions& opt) {
-  write_file_atomic(path, format_slf(lat, opt), 3111);
+void write_slf(const std::string& path, const Lattice& lat, const SlfWriteOptions& opt, int code) {
+  write_file_atomic(path, format_slf(lat, opt), code, "SaveLattice : Cannot create new lattice file ");
 }
 
 }  // namespace ghtk

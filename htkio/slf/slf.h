@@ -74,6 +74,8 @@ std::string slf_escape(const std::string& s);
 Lattice read_slf(const std::string& path);  // HtkError with file and line on bad input
 Lattice parse_slf(const std::string& text, const std::string& origin);
 std::string format_slf(const Lattice& lat, const SlfWriteOptions& opt = {});
-void write_slf(const std::string& path, const Lattice& lat, const SlfWriteOptions& opt = {});
+// A file that cannot be created raises code (HParse's 3111, HBuild's 3011).
+void write_slf(const std::string& path, const Lattice& lat, const SlfWriteOptions& opt = {},
+               int code = 3111);
 
 }  // namespace ghtk

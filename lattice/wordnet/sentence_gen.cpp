@@ -11,9 +11,6 @@ namespace ghtk {
 SentenceGenResult generate_sentences(const Lattice& in, const Dictionary& dict, const SentenceGenOptions& opt,
                                const std::string& lat_name, const std::string& dict_name) {
   const Lattice lat = expand_sublattices(in);
-  for (const auto& n : lat.nodes)
-    if (!n.is_null() && !dict.find(n.word))
-      raise(8251, "ReadLattice: Word " + n.word + " not in dict");
   const int start = lat.start_node();
   if (start < 0) raise(3420, "GenSent: network has no start node");
   // HTK's reader puts each link at the head of its start node's list, so

@@ -123,13 +123,14 @@ TEST(HCopy, ErrorsExitNonzeroAndLeaveNoOutput) {
   write_damaged_parm_files(d);
   spit(d / "n.cfg", "TARGETKIND = USER_D_N\n");
   spit(d / "bad.cfg", "TARGETKIND = USER_X\n");
+  spit(d / "user.cfg", "TARGETKIND = USER\n");  // no IsWave check: the buffer opens the file
   const std::string ok = corpus("u1_train_005");
   struct Case {
     std::string args, code;
   } cases[] = {
       {"trunc.usr", "+6313"},          {"short.usr", "+6313"},
       {"crc.usr", "+6350"},            {"kind.usr", "+6313"},
-      {"missing.usr", "+6310"},        {"'" + ok + "[5'", "+5024"},
+      {"-C user.cfg missing.usr", "+6310"}, {"'" + ok + "[5'", "+5024"},
       {"missing.usr", "+1011"},        {"trunc.usr", "+1013"},
       {"-C n.cfg " + ok, "+1019"},     {"-C bad.cfg " + ok, "+6370"},
       {"-s 50000000 " + ok, "+1030"},  {"-s 500000 -e 500000 " + ok, "+1030"},

@@ -82,6 +82,7 @@ TEST(HList, StreamsStructureRawAndItems) {
 TEST(HList, ErrorsExitNonzeroWithMessage) {
   TempDir d;
   write_damaged_parm_files(d);
+  spit(d / "n.cfg", "TARGETKIND = USER\n");  // no IsWave check: the buffer opens the file
   struct Case {
     std::string args, code, text;
   } cases[] = {
@@ -91,7 +92,7 @@ TEST(HList, ErrorsExitNonzeroWithMessage) {
       {"short.usr", "+6313", "has 500 bytes"},
       {"crc.usr", "+6350", "Crc error"},
       {"kind.usr", "+6313", "unknown parameter kind 20"},
-      {"missing.usr", "+6310", "missing.usr"},
+      {"-C n.cfg missing.usr", "+6310", "missing.usr"},
       {"'short.usr[1'", "+5024", "comma missing"},
       {"-n 3 short.usr", "+6313", "short.usr"},
       {"-n 3 " + golden("corpus/data/u1_train_005.usr"), "+6372", "cant split USER into 3"},

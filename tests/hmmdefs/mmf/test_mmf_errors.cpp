@@ -239,8 +239,12 @@ TEST(MmfErrors, ModelNotDefinedAnywhere) {
   // A list name with no definition in the MMFs and no file of its own.
   Case c;
   HtkError e = c.load(std::string(kOpts) + kModel, "m\nghost\n");
-  EXPECT_EQ(Case::inner(e).code, 7010);
-  EXPECT_NE(Case::inner(e).text.find("ghost"), std::string::npos);
+  // HTK's two frames: the source that cannot be opened, then the loader's.
+  EXPECT_EQ(Case::inner(e).code, 5010);
+  EXPECT_NE(Case::inner(e).text.find("InitSource: Cannot open source file"), std::string::npos);
+  EXPECT_EQ(e.frames().at(1).code, 7010);
+  EXPECT_NE(e.frames().at(1).text.find("LoadHMMSet: Can't find file"), std::string::npos);
+  EXPECT_NE(e.frames().at(1).text.find("ghost"), std::string::npos);
 }
 
 TEST(MmfErrors, OtherModelsRejectedWhenNotAllowed) {

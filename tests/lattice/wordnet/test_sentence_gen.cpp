@@ -73,15 +73,12 @@ TEST(HSGen, SentencesAreAcceptedByTheNetwork) {
   }
 }
 
-TEST(HSGen, WordMissingFromDictionary) {
+TEST(HSGen, WordMissingFromDictionaryPrintedAsItIs) {
   Dictionary d = Dictionary::parse("SIL SIL\n", "d");
-  try {
-    generate_sentences(read_slf(golden("htk/grasp.slf")), d, {});
-    FAIL();
-  } catch (const HtkError& e) {
-    EXPECT_EQ(e.code(), 8251);
-    EXPECT_NE(std::string(e.what()).find("not in dict"), std::string::npos);
-  }
+  Lattice lat = read_slf(golden("htk/grasp.slf"));
+  SentenceGenOptions o;
+  o.count = 1;
+  EXPECT_FALSE(generate_sentences(lat, d, o).output.empty());
 }
 
 }  // namespace
