@@ -82,9 +82,11 @@ ghtk_room(decoder lattice/decoder ghtk_network ghtk_model ghtk_labels ghtk_dict 
 # transcription: scoring (HResults) and editing (HLEd) of label files.
 ghtk_room(scoring transcription/scoring ghtk_labels ghtk_base)
 ghtk_room(editing transcription/editing ghtk_labels ghtk_dict ghtk_base)
+# transcription: label statistics and bigrams (HLStats).
+ghtk_room(statistics transcription/statistics ghtk_labels ghtk_base)
 # tools: each tool's driver (the loop over files, outputs, threads).
 ghtk_room(tools tools ghtk_decoder ghtk_network ghtk_wordnet ghtk_train ghtk_edit ghtk_mmf
-          ghtk_scoring ghtk_editing ghtk_parm ghtk_wave ghtk_coding ghtk_labels ghtk_dict
+          ghtk_scoring ghtk_editing ghtk_statistics ghtk_parm ghtk_wave ghtk_coding ghtk_labels ghtk_dict
           ghtk_slf ghtk_base)
 # The paper's own pieces: glove simulator, segmentation metrics, report.
 ghtk_room(grasp grasp ghtk_labels ghtk_base)

@@ -9,24 +9,6 @@
 
 using namespace ghtk;
 
-namespace {
-
-// HTK's GetChkedInt / GetChkedFlt checks, with their messages.
-long checked_int(const OptionValue& o, long lo, long hi) {
-  long v = *parse_long(o.values.at(0));  // the parser checked it is an integer
-  if (v < lo || v > hi)
-    raise(5022, strf("GetChkedInt: Integer arg out of range in %c option", o.letter));
-  return v;
-}
-
-double checked_flt(const OptionValue& o, double lo, double hi) {
-  double v = *parse_double(o.values.at(0));
-  if (v < lo || v > hi)
-    raise(5022, strf("GetChkedFlt: Float arg out of range in %c option", o.letter));
-  return v;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   ToolSpec spec;
@@ -80,7 +62,7 @@ int main(int argc, char** argv) {
         case 'a': o.phrase_label = v[0]; break;
         case 'b': o.unit_label = v[0]; break;
         case 'c': o.ignore_case = true; break;
-        case 'd': o.max_depth = static_cast<int>(checked_int(opt, 1, INT_MAX)); break;
+        case 'd': o.max_depth = static_cast<int>(htk_checked_int(opt, 1, INT_MAX)); break;
         case 'e': o.equivalences.emplace_back(v[0], v[1]); break;
         case 'f': o.full = true; break;
         case 'g':
@@ -89,7 +71,7 @@ int main(int argc, char** argv) {
           break;
         case 'h': o.nist_format = true; break;
         case 'j':
-        case 'm': job.file_limit = checked_int(opt, 1, INT_MAX); break;
+        case 'm': job.file_limit = htk_checked_int(opt, 1, INT_MAX); break;
         case 'k':
           if (v[0].find('%') == std::string::npos)
             raise(3319, "HResults: Speaker mask missing speaker");
@@ -99,7 +81,7 @@ int main(int argc, char** argv) {
         case 'p': o.phone_stats = true; break;
         case 's': lopt.strip_triphones = true; break;
         case 't': o.aligned = true; break;
-        case 'u': o.fa_time_unit = checked_flt(opt, 0.001, 100.0); break;
+        case 'u': o.fa_time_unit = htk_checked_flt(opt, 0.001, 100.0); break;
         case 'w': o.word_spot = true; break;
         case 'z': o.null_name = v[0]; break;
         case 'G':

@@ -27,7 +27,7 @@ install(FILES ${PROJECT_BINARY_DIR}/GraspHTKConfig.cmake
 # pkg-config: the static room libraries in link order (users first), then
 # what they link to.
 set(GHTK_PC_LIBS "")
-foreach(room tools grasp decoder network wordnet train edit mmf model scoring editing parm
+foreach(room tools grasp decoder network wordnet train edit mmf model scoring editing statistics parm
              coding wave dict slf labels base)
   string(APPEND GHTK_PC_LIBS " -lghtk_${room}")
 endforeach()

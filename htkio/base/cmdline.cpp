@@ -187,6 +187,20 @@ double Args::checked_real(char l, double lo, double hi) const {
   return v;
 }
 
+long htk_checked_int(const OptionValue& o, long lo, long hi, size_t i) {
+  const long v = *parse_long(o.values.at(i));  // the parser checked it is an integer
+  if (v < lo || v > hi)
+    raise(5022, strf("GetChkedInt: Integer arg out of range in %c option", o.letter));
+  return v;
+}
+
+double htk_checked_flt(const OptionValue& o, double lo, double hi, size_t i) {
+  const double v = *parse_double(o.values.at(i));
+  if (v < lo || v > hi)
+    raise(5022, strf("GetChkedFlt: Float arg out of range in %c option", o.letter));
+  return v;
+}
+
 std::string Args::str_or(char l, const std::string& d) const { return has(l) ? str(l) : d; }
 long Args::int_or(char l, long d) const { return has(l) ? integer(l) : d; }
 double Args::real_or(char l, double d) const { return has(l) ? real(l) : d; }

@@ -99,6 +99,11 @@ class Args {
   bool echo_ = false, version_ = false, show_config_ = false;
 };
 
+// HTK's GetChkedInt / GetChkedFlt on value i of one option occurrence,
+// with HTK's own messages (HtkError 5022 "... arg out of range in X option").
+long htk_checked_int(const OptionValue& o, long lo, long hi, size_t i = 0);
+double htk_checked_flt(const OptionValue& o, double lo, double hi, size_t i = 0);
+
 // The thread count thread_option() sets, or NUMTHREADS: 5022 outside
 // [1..max].
 int thread_count(const Args& a, int max);

@@ -108,8 +108,9 @@ std::optional<std::string> parse_string(std::string_view text, size_t& pos, bool
 }
 
 std::string rewrite_string(std::string_view s, char quote) {
-  char q = quote;
-  if (q != '"' && q != '\'') {
+  const bool escape_only = quote == '\\';
+  char q = escape_only ? 0 : quote;
+  if (!escape_only && q != '"' && q != '\'') {
     q = 0;
     if (!s.empty() && s[0] == '"') q = '\'';
     else if (!s.empty() && s[0] == '\'') q = '"';
@@ -117,7 +118,8 @@ std::string rewrite_string(std::string_view s, char quote) {
   std::string out;
   if (q) out += q;
   for (unsigned char c : s) {
-    if (c == '\\' || (q && c == q)) {
+    const bool lead_quote = escape_only && out.empty() && (c == '"' || c == '\'');
+    if (c == '\\' || (q && c == q) || lead_quote) {
       out += '\\';
       out += static_cast<char>(c);
     } else if (std::isprint(c)) {

@@ -33,7 +33,8 @@ std::optional<std::string> parse_string(std::string_view text, size_t& pos,
 // Writes s so parse_string reads it back: quoted with " (or ' when s starts
 // with ") only when s starts with a quote, escapes backslashes and the quote
 // character, writes non-printing bytes as \ooo. quote = 0 picks HTK's rule;
-// '"' or '\'' forces that quote.
+// '"' or '\'' forces that quote; '\\' writes no quotes and escapes a quote
+// that starts s (HTK's ReWriteString with ESCAPE_CHAR).
 std::string rewrite_string(std::string_view s, char quote = 0);
 
 // File name helpers in HTK's sense.

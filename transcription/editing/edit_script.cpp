@@ -8,6 +8,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "htkio/base/text_source.h"
 
 namespace ghtk {
 
@@ -19,115 +20,7 @@ const std::vector<std::string>& EditScript::context(const std::string& name) con
 
 namespace {
 
-constexpr int kEof = -1;
-
-// HTK's Source: characters with one pushback, and the "newline seen"
-// flag that SkipWhiteSpace leaves for ReadLabId.
-class Source {
- public:
-  Source(const std::string& text, const std::string& origin) : t_(text), origin_(origin) {}
-
-  int get() {
-    pushed_ = false;
-    return pos_ < t_.size() ? static_cast<unsigned char>(t_[pos_++]) : kEof;
-  }
-  void unget(int c) {
-    if (c != kEof) --pos_;
-    pushed_ = c != kEof;
-  }
-  static bool space(int c) { return c != kEof && std::isspace(c); }
-
-  void skip_comment() {
-    int c = get();
-    while (c != kEof && (space(c) || c == '#')) {
-      if (c == '#')
-        while (c != kEof && c != '\n') c = get();
-      c = get();
-    }
-    unget(c);
-  }
-
-  void skip_white() {
-    int c = get();
-    unget(c);
-    if (!space(c)) return;  // leaves was_newline as it was
-    was_newline = false;
-    do {
-      c = get();
-      if (c == '\n') was_newline = true;
-    } while (space(c));
-    if (c == kEof) was_newline = true;
-    unget(c);
-  }
-
-  // HTK's ReadString: quoted or plain, \c and \ooo escapes.
-  std::optional<std::string> read_string() {
-    int c;
-    while (space(c = get())) {
-    }
-    if (c == kEof) return std::nullopt;
-    int q = 0;
-    if (c == '"' || c == '\'') {
-      q = c;
-      c = get();
-    }
-    std::string s;
-    while (true) {
-      if (q) {
-        if (c == kEof) raise(5013, "ReadString: File end within quoted string at " + position());
-        if (c == q) return s;
-      } else if (c == kEof || space(c)) {
-        unget(c);
-        return s;
-      }
-      if (c == '\\') {
-        c = get();
-        if (c == kEof) return std::nullopt;
-        if (c >= '0' && c <= '7') {
-          int n = c - '0';
-          c = get();
-          if (c < '0' || c > '7') return std::nullopt;
-          n = n * 8 + c - '0';
-          c = get();
-          if (c < '0' || c > '7') return std::nullopt;
-          c += n * 8 - '0';
-        }
-      }
-      s += static_cast<char>(c);
-      if (s.size() >= 256) raise(5013, "ReadString: String too long at " + position());
-      c = get();
-    }
-  }
-
-  // HTK's SrcPosition: the file offset counts a pushed-back character as
-  // read; the column counts the characters of the line up to and
-  // including that offset.
-  std::string position() const {
-    size_t p = pos_ + (pushed_ ? 1 : 0);
-    int line = 1, col = 0;
-    for (size_t i = 0; i <= p; ++i) {
-      if (i < t_.size() && t_[i] == '\n') {
-        ++line;
-        col = 0;
-      } else {
-        ++col;
-      }
-    }
-    return strf("line %d/col %d/char %zu in %s", line, col, p, origin_.c_str());
-  }
-
-  // HTK's Source leaves wasNewline uninitialised until white space is
-  // skipped; HLEd as HTKDemo runs it (-T 1) finds it set, so a script
-  // ending in a command without its newline ("LC" at the end of
-  // edllabs.led) has no arguments rather than a missing one.
-  bool was_newline = true;
-
- private:
-  const std::string& t_;
-  const std::string& origin_;
-  size_t pos_ = 0;
-  bool pushed_ = false;
-};
+using Source = TextSource;
 
 struct CmdName {
   const char* two;
