@@ -32,12 +32,19 @@ void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
   load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2628, r);
   if (r.trace() != 0) print_loaded(hs, r);
-  HmmEditor ed(hs, r, cfg.bool_or("HHED", "USELEAFSTATS", true));
+  EditSettings es;
+  es.use_leaf_stats = cfg.bool_or("HHED", "USELEAFSTATS", true);
+  es.apply_var_floor = cfg.bool_or("HHED", "APPLYVFLOOR", true);
+  es.mmf_id_mask = cfg.string_or("HHED", "MMFIDMASK", "*");
+  es.out_dir = job.out_dir;
+  HmmEditor ed(hs, r, es);
   ed.run_script(script, job.script_file);
-  if (r.tracing(7)) r.print("\nSaving new HMM files ...\n");
-  ed.finish();
-  if (!job.out_mmf.empty()) save_in_one_file(hs, job.out_mmf);
-  save_hmm_set(hs, job.out_dir, job.out_ext, "", job.binary || mcfg.save_binary, mcfg);
+  if (ed.saves_models()) {  // HTK's RC leaves the models unsaved
+    if (r.tracing(7)) r.print("\nSaving new HMM files ...\n");
+    ed.finish();
+    if (!job.out_mmf.empty()) save_in_one_file(hs, job.out_mmf);
+    save_hmm_set(hs, job.out_dir, job.out_ext, "", job.binary || mcfg.save_binary, mcfg);
+  }
   if (r.tracing(7)) r.print("Edit Complete\n");
 }
 

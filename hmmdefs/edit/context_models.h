@@ -22,4 +22,13 @@ HmmDef& base_model(HmmSet& hs, const std::string& name, const std::vector<HmmLis
 // HHEd's CL: the models of hs become those of `list` (HMM-list entries).
 void clone_to_list(HmmSet& hs, const std::vector<HmmListEntry>& list);
 
+// HHEd's MT: the models of hs become those of `list`: a triphone A-B+C is
+// a copy of the biphone B+C with state 2 of A-B (one physical model per
+// pair of biphones), any other name a copy of the model of that name.
+// HtkError 2635 for a biphone or model that is missing.
+struct TriphoneCounts {
+  int triphones = 0, others = 0;
+};
+TriphoneCounts make_triphones(HmmSet& hs, const std::vector<HmmListEntry>& list);
+
 }  // namespace ghtk

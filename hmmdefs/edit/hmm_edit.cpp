@@ -53,7 +53,14 @@ double HmmEditor::read_float(const char* what, double lo, double hi) {
 }
 
 HmmEditor::HmmEditor(HmmSet& hs, Reporter& rep, bool use_leaf_stats)
-    : hs_(hs), rep_(rep), use_leaf_stats_(use_leaf_stats), cmd_trace_(rep.trace()) {}
+    : hs_(hs), rep_(rep), use_leaf_stats_(use_leaf_stats), cmd_trace_(rep.trace()) {
+  settings_.use_leaf_stats = use_leaf_stats;
+}
+
+HmmEditor::HmmEditor(HmmSet& hs, Reporter& rep, const EditSettings& settings)
+    : HmmEditor(hs, rep, settings.use_leaf_stats) {
+  settings_ = settings;
+}
 
 void HmmEditor::run_script(const std::string& text, const std::string& name) {
   text_ = &text;
@@ -110,6 +117,16 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "TR") set_trace();
   else if (cmd == "SH") show();
   else if (cmd == "RN") hs_.opts.hmm_set_id = read_string("RN Rename the HMM Set identifier");
+  else if (cmd == "JO") join_size();
+  else if (cmd == "MD") mix_down_cmd();
+  else if (cmd == "PS") power_size_cmd();
+  else if (cmd == "FA") floor_average();
+  else if (cmd == "FV") floor_vector();
+  else if (cmd == "RC") regression_classes();
+  else if (cmd == "RP") reorder_features();
+  else if (cmd == "PR") project();
+  else if (cmd == "DP") duplicate();
+  else if (cmd == "MT") make_triphones();
   else raise(2650, strf("DoEdit: Command %s not recognised (in %s)", cmd.c_str(), name.c_str()));
 }
 
@@ -177,7 +194,10 @@ void HmmEditor::mix_up() {
     rep_.warning(2631, "MixUpCommand: No mixtures to increase!");
     return;
   }
-  ghtk::mix_up(hs_, l, trg, rep_);
+  gc_threshold_ = ghtk::mix_up(hs_, l, trg, rep_);
+  // HTK clears the split counts (hooks) of the Gaussians MU touched.
+  for (const Item& it : l.items)
+    for (const MixtureElem& me : it.stream_elem().mix) split_counts_.n.erase(me.pdf.get());
 }
 
 // TI macro {items}: the arguments, then tying does the work.
@@ -190,7 +210,8 @@ void HmmEditor::tie() {
     rep_.warning(2631, strf("ApplyTie: Macro %s has nothing to tie of type %c", name.c_str(), l.type));
     return;
   }
-  tie_items(hs_, l, name, rep_);
+  if (l.type == 'p') tie_pdfs(hs_, l, name, join_, rep_);
+  else tie_items(hs_, l, name, rep_);
 }
 
 // UT {items}.
@@ -446,7 +467,7 @@ void HmmEditor::show() {
 }
 
 // HTK's PurgeMacros: macros no model uses any more are dropped (variance
-// floors are kept).
+// floors are kept), and models of use count 0.
 void HmmEditor::purge_macros() {
   std::unordered_set<const void*> used;
   for (const HmmDef* h : hs_.physical_hmms()) {
@@ -477,6 +498,11 @@ void HmmEditor::purge_macros() {
         if (starts_with(m->name, "varFloor")) continue;
         obj = m->vec.get();
         break;
+      case 'h': case 'l':
+        // A model no logical name uses (HTK's nUse 0, as MT leaves its
+        // copies in HTK 3.4.1) goes too.
+        if (m->hmm->nuse == 0) hs_.delete_macro(*m);
+        continue;
       default: continue;
     }
     if (!used.count(obj)) hs_.delete_macro(*m);

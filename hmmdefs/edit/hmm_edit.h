@@ -27,27 +27,50 @@
 //   AU listfile          add unseen models of a list, made from the trees
 //   TR n                 set the trace level
 //   SH                   show the set's macros
+//   JO size floor        pool size and weight floor for TI of pdfs
+//   MD n {items}         merge mixtures down to n components
+//   PS avg power [its]   mixture sizes from the state occupations
+//   FA scale             variance floors from the average variances
+//   FV file              variance floors from a file
+//   RC n id [{items}]    regression class tree (files id.tree, id.base)
+//   RP i1 .. iN          reorder the features of means and variances
+//   DP types n id1 ..    duplicate the set, names suffixed by the ids
+//   MT listfile          make triphones from left and right biphones
+//   PR                   project a semi-tied set (rejected: no HLT here)
 // Trace lines (HTK's -T 1 lines of each command) go to the Reporter.
 #pragma once
 #include <string>
 
 #include "hmmdefs/edit/decision_tree.h"
+#include "hmmdefs/edit/mixture_join.h"
+#include "hmmdefs/edit/mixture_split.h"
 #include "hmmdefs/model/hmmset.h"
 
 namespace ghtk {
 
 class Reporter;
 
+// HHEd's settings (its configuration and -M) that commands depend on.
+struct EditSettings {
+  bool use_leaf_stats = true;   // HHED: USELEAFSTATS
+  bool apply_var_floor = true;  // HHED: APPLYVFLOOR
+  std::string mmf_id_mask = "*";  // HHED: MMFIDMASK (RC's base classes)
+  std::string out_dir;          // -M: where RC writes its files
+};
+
 class HmmEditor {
  public:
   // use_leaf_stats: HHEd's USELEAFSTATS (TB gives tied states their
   // cluster's statistics).
   HmmEditor(HmmSet& hs, Reporter& rep, bool use_leaf_stats = true);
+  HmmEditor(HmmSet& hs, Reporter& rep, const EditSettings& settings);
   // Runs every command of an edit script (text; name for messages).
   // HtkError 2650 for an unknown command or a missing blank after it.
   void run_script(const std::string& text, const std::string& name);
   // HTK's end of editing: fixes gConsts and drops macros nothing uses.
   void finish();
+  // False after RC, which (as HTK's) leaves the models unsaved.
+  bool saves_models() const { return save_models_; }
 
  private:
   void edit_trans(bool adding);
@@ -73,6 +96,17 @@ class HmmEditor {
   void set_trace();
   void show();
   void purge_macros();
+  void join_size();
+  void mix_down_cmd();
+  void power_size_cmd();
+  void floor_average();
+  void floor_vector();
+  void regression_classes();
+  void reorder_features();
+  void duplicate();
+  void make_triphones();
+  void project();
+  bool more_on_line();
   int read_int(const char* what, int lo, int hi);
   double read_float(const char* what, double lo, double hi);
   std::string read_string(const char* what);
@@ -83,6 +117,11 @@ class HmmEditor {
   const std::string* text_ = nullptr;
   size_t pos_ = 0;
   bool use_leaf_stats_;
+  EditSettings settings_;
+  bool save_models_ = true;
+  JoinSettings join_;
+  float gc_threshold_ = 0.0f;  // HTK's meanGC - 4 stdGC of the last MU
+  SplitCounts split_counts_;   // PS's split counts (HTK's hooks)
   TreeClustering trees_;
   bool stats_loaded_ = false;
   int cluster_items_ = 0, cluster_total_ = 0;  // TC/NC totals

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "hmmdefs/edit/context_models.h"
+#include "hmmdefs/edit/duplicate.h"
 #include "hmmdefs/edit/edit_trace.h"
 #include "hmmdefs/edit/hmm_edit.h"
 #include "hmmdefs/edit/state_clustering.h"
@@ -37,6 +38,37 @@ void HmmEditor::clone() {
   if (rep_.tracing(T_BID)) rep_.printf("\nCL %s\n Cloning current hmms to produce new set\n", fn.c_str());
   const std::vector<HmmListEntry> list = read_list(fn, "CloneCommand");
   clone_to_list(hs_, list);
+}
+
+// MT listfile: HTK's MakeTriCommand.
+void HmmEditor::make_triphones() {
+  const std::string fn = read_string("MT hmmlist file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nMT %s\n Converting current biphones to triphones\n", fn.c_str());
+  const std::vector<HmmListEntry> list = read_list(fn, "MakeTriCommand");
+  const TriphoneCounts n = ghtk::make_triphones(hs_, list);
+  if (rep_.tracing(T_BID))
+    rep_.printf(" MT: %d distinct triphones, %d non-triphones\n", n.triphones, n.others);
+}
+
+// DP types n id1 .. idn: HTK's DuplicateCommand.
+void HmmEditor::duplicate() {
+  const std::string what = read_string("DP macro types");
+  const int n = read_int("No. Duplicates", 1, 2147483647);
+  if (rep_.tracing(T_BID | T_MAC))
+    rep_.printf("\nDP %s %d 'id1' ..\n Duplicating current HMMSet\n", what.c_str(), n);
+  stats_loaded_ = true;  // as HTK, whose hooks now hold other things
+  DupCounts total;
+  const std::vector<MacroEntry*> table = hs_.table_order();
+  for (int i = 0; i < n; ++i) {
+    const std::string id = read_string("DP macro name extension");
+    if (rep_.tracing(T_IND)) rep_.printf("  Duplicating for id == '%s'\n", id.c_str());
+    const DupCounts c = duplicate_set(hs_, table, what, id, rep_);
+    total.logical += c.logical;
+    total.physical += c.physical;
+  }
+  if (rep_.tracing(T_BID))
+    rep_.printf(" DP: HMMSet Duplicated for %d ids for %d / %d new models\n", n, total.logical,
+                total.physical);
 }
 
 // LS: HTK's LoadStatsFile: "index name count occ2 occ3 ..." per model.

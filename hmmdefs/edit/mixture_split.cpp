@@ -42,9 +42,27 @@ float gconst_threshold(HmmSet& hs, Reporter& rep) {
   return static_cast<float>(mean_gc - 4.0 * std_gc);
 }
 
+}  // namespace
+
+void split_gaussian(const MixtureElem& mi, MixtureElem& m1, MixtureElem& m2) {
+  m1.pdf = clone_pdf(*mi.pdf);
+  m2.pdf = clone_pdf(*mi.pdf);
+  m1.weight = m2.weight = static_cast<float>(mi.weight / 2.0);
+  const int n = mi.pdf->mean->size();
+  for (int k = 0; k < n; ++k) {
+    const float x = static_cast<float>(std::sqrt(static_cast<double>(mi.pdf->var->v[k])) *
+                                       static_cast<double>(0.2f));
+    m1.pdf->mean->v[k] += x;
+    m2.pdf->mean->v[k] -= x;
+  }
+}
+
+namespace {
+
 class MixtureSplitter {
  public:
-  MixtureSplitter(float gthresh, Reporter& rep) : gthresh_(gthresh), rep_(rep) {}
+  MixtureSplitter(float gthresh, SplitCounts& counts, Reporter& rep)
+      : gthresh_(gthresh), rep_(rep), counts_(counts), splits_(counts.n) {}
 
   // Splits every component of a stream afresh.
   void reset(const StreamElem& se) {
@@ -79,17 +97,10 @@ class MixtureSplitter {
     const MixtureElem mi = me[h];
     const int count = splits_[mi.pdf.get()] + 1;
     MixtureElem m1, m2;
-    m1.pdf = clone_pdf(*mi.pdf);
-    m2.pdf = clone_pdf(*mi.pdf);
-    m1.weight = m2.weight = static_cast<float>(mi.weight / 2.0);
+    split_gaussian(mi, m1, m2);
     splits_[m1.pdf.get()] = splits_[m2.pdf.get()] = count;
-    const int n = mi.pdf->mean->size();
-    for (int k = 0; k < n; ++k) {
-      const float x = static_cast<float>(std::sqrt(static_cast<double>(mi.pdf->var->v[k])) *
-                                         static_cast<double>(0.2f));
-      m1.pdf->mean->v[k] += x;
-      m2.pdf->mean->v[k] -= x;
-    }
+    counts_.kept.push_back(m1.pdf);
+    counts_.kept.push_back(m2.pdf);
     me[h] = m1;
     me[into] = m2;
   }
@@ -97,7 +108,8 @@ class MixtureSplitter {
  private:
   float gthresh_;
   Reporter& rep_;
-  std::unordered_map<const MixPdf*, int> splits_;
+  SplitCounts& counts_;
+  std::unordered_map<const MixPdf*, int>& splits_;
 };
 
 // HTK's FixDefunctMix: n defunct components are replaced by halves of the
@@ -122,8 +134,16 @@ void up_mix(MixtureSplitter& sp, const std::string& hname, StreamElem& ste, int 
 
 }  // namespace
 
-void mix_up(HmmSet& hs, const ItemList& streams, int target, Reporter& rep) {
-  MixtureSplitter sp(gconst_threshold(hs, rep), rep);
+void up_mix_stream(StreamElem& ste, const std::string& hname, int m, float gthresh,
+                   SplitCounts& counts, Reporter& rep) {
+  MixtureSplitter sp(gthresh, counts, rep);
+  up_mix(sp, hname, ste, m);
+}
+
+float mix_up(HmmSet& hs, const ItemList& streams, int target, Reporter& rep) {
+  const float gthresh = gconst_threshold(hs, rep);
+  SplitCounts counts;
+  MixtureSplitter sp(gthresh, counts, rep);
   std::unordered_set<const StreamElem*> done;
   int totm = 0, totM = 0;
   for (const Item& it : streams.items) {
@@ -154,6 +174,7 @@ void mix_up(HmmSet& hs, const ItemList& streams, int target, Reporter& rep) {
     totM += M;
   }
   if (rep.tracing(T_BID)) rep.printf(" MU: Number of mixes increased from %d to %d\n", totM, totm);
+  return gthresh;
 }
 
 }  // namespace ghtk

@@ -6,6 +6,10 @@
 // avoided (warning 2637). Defunct components (weight <= MINMIX) are
 // restored first when the target needs them.
 #pragma once
+#include <string>
+#include <unordered_map>
+#include <vector>
+
 #include "hmmdefs/model/hmmset.h"
 #include "hmmdefs/model/itemlist.h"
 
@@ -15,7 +19,26 @@ class Reporter;
 
 // target > 0: components per stream; target < 0: -target more per stream.
 // HtkError 2640 for a covariance that is not diagonal, 2697 when the
-// heaviest component is defunct.
-void mix_up(HmmSet& hs, const ItemList& streams, int target, Reporter& rep);
+// heaviest component is defunct. Returns the gConst threshold it used
+// (HTK keeps it for later splits by PS).
+float mix_up(HmmSet& hs, const ItemList& streams, int target, Reporter& rep);
+
+// How often each Gaussian was split (HTK keeps the count in the Gaussian's
+// hook); the Gaussians counted are kept alive so that no new one takes an
+// old one's address.
+struct SplitCounts {
+  std::unordered_map<const MixPdf*, int> n;
+  std::vector<MixPdfPtr> kept;
+};
+
+// HTK's SplitMix: two halves of mi, means moved by +-0.2 standard
+// deviations (diagonal covariances).
+void split_gaussian(const MixtureElem& mi, MixtureElem& m1, MixtureElem& m2);
+
+// HTK's UpMix from the current size to m components, the heaviest split
+// first (gConsts below gthresh avoided, warning 2637), counts kept in
+// `counts` across calls.
+void up_mix_stream(StreamElem& ste, const std::string& hname, int m, float gthresh,
+                   SplitCounts& counts, Reporter& rep);
 
 }  // namespace ghtk

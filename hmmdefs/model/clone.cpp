@@ -62,6 +62,8 @@ StatePtr share_or_copy_state(const StatePtr& s) {
 
 }  // namespace
 
+StatePtr clone_state_shared(const StatePtr& s) { return share_or_copy_state(s); }
+
 void clone_hmm_shared(const HmmDef& src, HmmDef& tgt) {
   tgt.num_states = src.num_states;
   tgt.dur = share_or_copy(src.dur);

@@ -14,5 +14,8 @@ StatePtr clone_state(const StateInfo& s);
 // matrix and durations, the macros among them (at any level) shared, the
 // other structures copied.
 void clone_hmm_shared(const HmmDef& src, HmmDef& tgt);
+// HTK's CloneState with sharing on: a macro state itself, else a copy
+// sharing the macros inside it.
+StatePtr clone_state_shared(const StatePtr& s);
 
 }  // namespace ghtk

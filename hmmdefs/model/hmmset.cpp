@@ -149,6 +149,14 @@ HmmDef& HmmSet::add_hmm(const std::string& logical, const std::string& physical)
   return *hmm;
 }
 
+void HmmSet::add_logical(const std::string& logical, const HmmPtr& hmm, int fidx) {
+  if (find_macro('l', logical))
+    raise(7036, "CreateHMM: multiple use of logical HMM name " + logical);
+  ++hmm->nuse;
+  add_macro('l', logical, fidx).hmm = hmm;
+  logical_order_.push_back(logical);
+}
+
 void HmmSet::swap_models(const HmmSet& list) {
   for (MacroEntry* m : table_order())
     if (m->type == 'l' || m->type == 'h') delete_macro(*m);

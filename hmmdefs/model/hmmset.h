@@ -206,6 +206,9 @@ class HmmSet {
   // Creates logical `logical` mapped to physical `physical` (created, not
   // yet loaded, if new). HtkError 7036 on a repeated logical name.
   HmmDef& add_hmm(const std::string& logical, const std::string& physical);
+  // Adds logical name `logical` for the (physical) model hmm, its entry in
+  // MMF fidx (HHEd's DP). HtkError 7036 on a repeated logical name.
+  void add_logical(const std::string& logical, const HmmPtr& hmm, int fidx);
   // HHEd's CL (SwapLists): every model entry ('l', 'h') of this set is
   // deleted and those of `list` (a set made from an HMM list, its models
   // filled in) are added in its table order; the logical order is list's.
