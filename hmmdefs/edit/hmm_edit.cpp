@@ -38,7 +38,7 @@ int HmmEditor::read_int(const char* what, int lo, int hi) {
   while (pos_ < text_->size() && !std::isspace(static_cast<unsigned char>((*text_)[pos_]))) ++pos_;
   auto v = parse_long(text_->substr(start, pos_ - start));
   if (!v) raise(2650, strf("ChkedInt: Integer read error - %s", what));
-  if (*v < lo || *v > hi) raise(2651, strf("ChkedInt: %s out of range", what));
+  if (*v < lo || *v > hi) raise(2651, strf("ChkedInt: Integer out of range - %s", what));
   return static_cast<int>(*v);
 }
 
@@ -48,7 +48,7 @@ double HmmEditor::read_float(const char* what, double lo, double hi) {
   while (pos_ < text_->size() && !std::isspace(static_cast<unsigned char>((*text_)[pos_]))) ++pos_;
   auto v = parse_double(text_->substr(start, pos_ - start));
   if (!v) raise(2650, strf("ChkedFloat: Float read error - %s", what));
-  if (*v < lo || *v > hi) raise(2651, strf("ChkedFloat: %s out of range", what));
+  if (*v < lo || *v > hi) raise(2651, strf("ChkedFloat: Float out of range - %s", what));
   return *v;
 }
 
