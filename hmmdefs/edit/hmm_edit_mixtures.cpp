@@ -131,6 +131,10 @@ void HmmEditor::regression_classes() {
   write(tree_file, format_regression_tree(t, make_fn(id, "", "tree"), bname), tree_file);
   write(base_file,
         format_base_classes(t, bname, settings_.mmf_id_mask, hs_.opts.num_streams() == 1), bname);
+  // HTK then loads the base classes back, and its reader wants a
+  // <STREAMINFO> its writer never puts there.
+  if (hs_.opts.num_streams() != 1)
+    raise(999, "<STREAMINFO> must be specified in multiple stream base classes");
   save_models_ = false;
 }
 
