@@ -44,6 +44,7 @@
 #include "hmmdefs/edit/decision_tree.h"
 #include "hmmdefs/edit/mixture_join.h"
 #include "hmmdefs/edit/mixture_split.h"
+#include "hmmdefs/edit/regression_tree.h"
 #include "hmmdefs/model/hmmset.h"
 
 namespace ghtk {
@@ -102,6 +103,7 @@ class HmmEditor {
   void floor_average();
   void floor_vector();
   void regression_classes();
+  void check_base_classes(const RegressionTree& t);
   void reorder_features();
   void duplicate();
   void make_triphones();

@@ -2,6 +2,7 @@
 // JO, MD, PS, FA, FV, RC, RP, PR (the engines: mixture_join, mix_down,
 // power_size, variance_floor, regression_tree).
 #include <cctype>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -135,7 +136,24 @@ void HmmEditor::regression_classes() {
   // <STREAMINFO> its writer never puts there.
   if (hs_.opts.num_streams() != 1)
     raise(999, "<STREAMINFO> must be specified in multiple stream base classes");
+  check_base_classes(t);
   save_models_ = false;
+}
+
+// HTK's CheckBaseClass on the classes it reads back: each Gaussian indexed
+// when the set was loaded must be there once. Gaussians made since (MU's
+// halves, which share their original's index here and have none in HTK)
+// do not count, nor do those merged away (MD): HTK's 999 then.
+void HmmEditor::check_base_classes(const RegressionTree& t) {
+  std::unordered_map<int, int> per_index;
+  for (const RegComponent& c : t.comps)
+    if (c.pdf->index > 0) ++per_index[c.pdf->index];
+  int ncomp = 0;
+  for (const auto& [index, n] : per_index) ncomp += n == 1 ? 1 : 0;
+  if (ncomp != hs_.num_mix_indexed())
+    throw HtkError(999, strf("Components missing from Base Class list (%d %d)", ncomp,
+                             hs_.num_mix_indexed()))
+        .wrap(999, "BaseClass check failed");
 }
 
 // PR: HTK's ProjectCommand needs a semi-tied transform (HERest's HLT

@@ -59,7 +59,7 @@ TEST_P(HHEdAsHtk, SameOutputFilesAndExitCode) {
 
 INSTANTIATE_TEST_SUITE_P(
     Golden, HHEdAsHtk,
-    ::testing::Values("rc", "rc_ns", "rc_one", "rc_trace", "rc_streams", "md", "md_merges", "jo", "fa", "fa_mmf",
+    ::testing::Values("rc", "rc_ns", "rc_one", "rc_trace", "rc_streams", "rc_mu", "rc_md", "md", "md_merges", "jo", "fa", "fa_mmf",
                       "fa_noapply", "fa_mix", "fv", "ps", "ps_big", "rp", "dp_s", "dp_m", "dp_plus", "mt", "err_rc_nostats",
                       "err_rp_novfloor", "err_pr", "err_dp_t", "err_fa_nostats", "err_ps_nostats",
                       "err_ti_nojo", "err_fv_nofile", "err_fv_badstream", "err_mt_missing",
