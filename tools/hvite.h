@@ -93,6 +93,7 @@ class HVite {
                    FileOutcome& out) const;
   std::string make_label_name(const std::string& file) const;
   ModelLookup model_lookup() const;
+  const ModelCatalog& model_catalog() const;
 
   HViteOptions opt_;
   const Config& cfg_;

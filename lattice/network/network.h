@@ -1,8 +1,10 @@
 // The recognition network HVite decodes: a word network (SLF) expanded
 // with a dictionary into HMM nodes and word-end nodes, as HTK's HNet
-// ExpandWordNet builds it for context-free (closed dictionary) systems.
+// ExpandWordNet builds it.
 //
-// Layout per lattice node and pronunciation: a chain of HMM nodes, one per
+// Context-free and word-internal networks (here; the models of a
+// pronunciation chosen by model_contexts.h), layout per lattice node and
+// pronunciation: a chain of HMM nodes, one per
 // unit, ending in a word-end node; a !NULL lattice node is a word-end node
 // alone. Word-end nodes link to the first HMM node (or word-end node) of
 // every pronunciation of every successor, with the arc's LM log
@@ -11,7 +13,8 @@
 // node. The order of nodes and links follows HTK (pronunciations in reverse
 // dictionary order, links in arc order, then moved so that links to nodes
 // a token crosses in the same frame come first), because the decoder's
-// propagation order, and so its tie-breaking, follows it.
+// propagation order, and so its tie-breaking, follows it. Cross-word
+// networks: cross_word_network.h.
 #pragma once
 #include <functional>
 #include <string>
@@ -60,7 +63,7 @@ struct Network {
   const NetLink* links_of(const NetNode& n) const { return links.data() + n.first_link; }
 };
 
-// HTK's HNET expansion settings that apply to context-free networks.
+// HTK's HNET expansion settings.
 struct NetworkOptions {
   bool remove_duplicate_prons = true;  // HNET: REMDUPPRON
   // HNET: FACTORLM: the best LM score into each word moves from the word
@@ -70,16 +73,37 @@ struct NetworkOptions {
   // HNET: ADDSILPHONES: units stripped from the end of a pronunciation,
   // and units added to it (one variant each; "" adds nothing).
   std::vector<std::string> strip_units, add_units;
-  // Reads them from cfg. HNET settings that would change the network in
-  // ways not implemented here (FORCECXTEXP, ALLOWXWRDEXP set) are HtkError
-  // 8230 rather than being ignored.
+  // Context expansion (model_contexts.h, context_network.h).
+  bool force_cxt_exp = false;     // FORCECXTEXP: expand even a closed dictionary
+  bool allow_cxt_exp = true;      // ALLOWCXTEXP: look for context-dependent names
+  bool allow_xwrd_exp = false;    // ALLOWXWRDEXP: contexts across word ends
+  bool force_left_bi = false;     // FORCELEFTBI: l-p names only
+  bool force_right_bi = false;    // FORCERIGHTBI: p+r names only
+  bool cf_word_boundary = true;   // CFWORDBOUNDARY: word-internal: CF phones end contexts
   static NetworkOptions from_config(const Config& cfg);
 };
 
-// Expands lat with dict. Errors as HTK: a word missing from the dictionary
-// (8251 "ReadLattice: Word X not in dict"), a unit without a model (8231
-// "GetHCIModel: Cannot find hmm [???-]X[+???]"), no start or end node
-// (8252). A dictionary entry for !NULL with units is used as a real word.
+// The models an expansion may use: the lookup of a logical name, and for
+// context expansion the logical names of the HMM list and the names in the
+// order HTK first saw them (HMM list lines, then the dictionary), which
+// numbers the contexts. Without logical names every unit is its own model.
+struct ModelCatalog {
+  ModelLookup lookup;
+  std::vector<std::string> logical;
+  std::vector<std::string> label_order;
+};
+
+// Expands lat with dict as HTK's ExpandWordNet: context free when the
+// dictionary's units are all models (unless FORCECXTEXP), else with
+// word-internal contexts, or cross-word ones with ALLOWXWRDEXP when the
+// word-internal names do not cover the dictionary. Errors as HTK: a word
+// missing from the dictionary (8251 "ReadLattice: Word X not in dict"), a
+// unit without a model (8231 "GetHCIModel: Cannot find hmm [l-]X[+r]"),
+// no start or end node (8252), contexts that cannot be built (8230).
+// A dictionary entry for !NULL with units is used as a real word.
+Network expand_network(const Lattice& lat, const Dictionary& dict, const ModelCatalog& models,
+                       const NetworkOptions& opt = {});
+// Context free: every unit must be a model.
 Network expand_network(const Lattice& lat, const Dictionary& dict, const ModelLookup& models,
                        const NetworkOptions& opt = {});
 

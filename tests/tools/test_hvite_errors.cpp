@@ -212,22 +212,22 @@ TEST(HViteErrors, MissingNetworkFile) {
   EXPECT_FALSE(d.has_output());
 }
 
-// Network settings HTK would apply but this network builder does not
-// implement are refused, not ignored.
-TEST(HViteErrors, UnsupportedNetworkSettings) {
+// The HNET context settings on a monophone system, as HTK 3.4.1 runs them:
+// ALLOWXWRDEXP and FORCECXTEXP define no contexts, so the network and the
+// result are the context-free ones (HTK's rec.mlf); FORCECXTEXP with
+// ALLOWCXTEXP off is HTK's error 8230 (exit 38).
+TEST(HViteErrors, ContextSettingsOnMonophones) {
   ErrDir d;
-  const std::pair<const char*, const char*> cases[] = {
-      {"HNET: ALLOWXWRDEXP = T\n", "HNET: ALLOWXWRDEXP = T is not supported"},
-      {"FORCECXTEXP = T\n", "HNET: FORCECXTEXP = T is not supported"},
-  };
-  for (const auto& [cfg, msg] : cases) {
-    spit(d.tmp / "net.cfg", cfg);
-    RunResult r = d.recognise("-C net.cfg", "one.scp");
-    EXPECT_NE(r.status, 0) << cfg;
-    EXPECT_NE(r.err.find(std::string("ERROR [+8230]  ExpandWordNet: ") + msg), std::string::npos)
-        << cfg << r.err;
-    EXPECT_FALSE(d.has_output()) << cfg;
-  }
+  spit(d.tmp / "net.cfg", "HNET: ALLOWXWRDEXP = T\nFORCECXTEXP = T\n");
+  RunResult ok = d.recognise("-C net.cfg", golden("htk/test.scp"));
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(slurp(d.tmp / "out.mlf"), slurp(golden("htk/rec.mlf")));
+  spit(d.tmp / "net.cfg", "FORCECXTEXP = T\nALLOWCXTEXP = F\n");
+  RunResult r = d.recognise("-C net.cfg", "one.scp");
+  EXPECT_EQ(r.status, 38);
+  EXPECT_NE(r.err.find("ERROR [+8230]  ExpandWordNet: No contexts defined and FORCECXTEXT is true"),
+            std::string::npos)
+      << r.err;
 }
 
 // An output that cannot be written stops HVite cleanly with any thread
