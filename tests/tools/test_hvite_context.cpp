@@ -74,7 +74,7 @@ class HViteContext : public ::testing::TestWithParam<HtkRun> {};
 TEST_P(HViteContext, AsHtk) {
   const HtkRun& r = GetParam();
   TempDir tmp;
-  run("ln -s " + dir() + "/in/* . && mkdir -p out/xw out/wi", tmp.path());
+  run("ln -s " + dir() + "/in/* . && mkdir -p out/xw out/wi out/xwflm", tmp.path());
   const RunResult got = run(tool("HVite") + " " + r.args, tmp.path());
   const int want = htk_status(r.name);
   ASSERT_EQ(got.status, want) << got.err;
