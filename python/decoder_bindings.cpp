@@ -9,22 +9,13 @@
 #include "htkio/slf/slf.h"
 #include "lattice/decoder/decode_labels.h"
 #include "lattice/decoder/decoder.h"
+#include "lattice/decoder/model_catalog.h"
 #include "lattice/network/network.h"
 #include "python/bindings.h"
 
 namespace ghtk::py {
 
 namespace {
-
-ModelLookup lookup_in(const DecoderModels& models) {
-  return [&models](const std::string& unit, int* hmm, bool* tee) {
-    const int i = models.find(unit);
-    if (i < 0) return false;
-    *hmm = i;
-    *tee = models.hmm(i).tee;
-    return true;
-  };
-}
 
 // What HVite holds for a network: the dictionary the network points into,
 // the models as the decoder uses them (a copy of the set's parameters as
@@ -35,7 +26,7 @@ class Recogniser {
              const DecoderOptions& opt, bool force_out, const Config& cfg)
       : dict_(Dictionary::load(dictionary)),
         models_(hs),
-        net_(expand_network(read_slf(network), dict_, lookup_in(models_),
+        net_(expand_network(read_slf(network), dict_, model_catalog(hs, models_, dict_),
                             NetworkOptions::from_config(cfg))),
         opt_(opt),
         force_out_(force_out),

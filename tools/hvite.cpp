@@ -9,6 +9,7 @@
 #include "htkio/parm/parm_obs.h"
 #include "htkio/slf/slf.h"
 #include "lattice/decoder/decode_labels.h"
+#include "lattice/decoder/model_catalog.h"
 #include "tools/tool_hmm_set.h"
 
 namespace ghtk {
@@ -44,25 +45,6 @@ std::vector<std::pair<int, std::string>> network_warnings(const Network& net) {
   return w;
 }
 
-// The names in the order HTK 3.4.1's HVite first reads them (HMM list
-// lines, logical then physical, then each dictionary entry), which is the
-// order of its context numbers.
-std::vector<std::string> label_order(const HmmSet& hs, const Dictionary& dict) {
-  std::vector<std::string> order;
-  for (const std::string& l : hs.logical_names()) {
-    order.push_back(l);
-    if (const HmmDef* h = hs.find_logical(l)) order.push_back(h->name);
-  }
-  for (const std::string& w : dict.words()) {
-    order.push_back(w);
-    for (const Pronunciation& p : *dict.find(w)) {
-      if (p.has_outsym && !p.outsym.empty()) order.push_back(p.outsym);
-      order.insert(order.end(), p.units.begin(), p.units.end());
-    }
-  }
-  return order;
-}
-
 }  // namespace
 
 std::string make_output_name(const std::string& file, const std::string& dir,
@@ -94,7 +76,7 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
   im.dict = Dictionary::load(opt.dict_file);
   im.net_opts = NetworkOptions::from_config(cfg);
-  im.catalog = ModelCatalog{model_lookup(), im.hs.logical_names(), label_order(im.hs, im.dict)};
+  im.catalog = model_catalog(im.hs, *im.models, im.dict);
   im.out_labels = LabelOptions::from_config(cfg);
   if (!opt.lab_out_format.empty())
     im.out_labels.target_format = label_format_from_string(opt.lab_out_format);
@@ -112,7 +94,7 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
       rep.printf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
                  static_cast<int>(lat.links.size()));
     im.net = std::make_unique<Network>(
-        as_read_lattice([&] { return expand_network(lat, im.dict, model_catalog(), im.net_opts); }));
+        as_read_lattice([&] { return expand_network(lat, im.dict, catalog(), im.net_opts); }));
     for (const auto& [code, text] : network_warnings(*im.net)) rep.warning(code, text);
     if (rep.tracing(T_TOP))
       rep.printf("Created network with %d nodes / %d links\n", im.net->num_nodes(),
@@ -126,18 +108,7 @@ const DecoderModels& HVite::models() const { return *impl_->models; }
 const Network* HVite::network() const { return impl_->net.get(); }
 const Dictionary& HVite::dictionary() const { return impl_->dict; }
 
-ModelLookup HVite::model_lookup() const {
-  const DecoderModels* m = impl_->models.get();
-  return [m](const std::string& unit, int* hmm, bool* tee) {
-    int i = m->find(unit);
-    if (i < 0) return false;
-    *hmm = i;
-    *tee = m->hmm(i).tee;
-    return true;
-  };
-}
-
-const ModelCatalog& HVite::model_catalog() const { return impl_->catalog; }
+const ModelCatalog& HVite::catalog() const { return impl_->catalog; }
 
 std::string HVite::make_label_name(const std::string& file) const {
   return make_output_name(file, opt_.lab_dir, opt_.lab_ext);
@@ -172,7 +143,7 @@ void HVite::process_into(const std::string& file, Workspace& ws, FileOutcome& ou
                       static_cast<int>(lat.nodes.size()), static_cast<int>(lat.links.size()));
   }
   Network net =
-      as_read_lattice([&] { return expand_network(lat, impl_->dict, model_catalog(), impl_->net_opts); });
+      as_read_lattice([&] { return expand_network(lat, impl_->dict, catalog(), impl_->net_opts); });
   for (const auto& [code, text] : network_warnings(net)) out.log += rep_.warning_line(code, text);
   const Observations obs = read_data(file);
   auto align = [&](double beam, bool restartable) {

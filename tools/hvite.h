@@ -92,8 +92,7 @@ class HVite {
   void set_outputs(const std::string& file, const DecodeResult& res, int64_t period,
                    FileOutcome& out) const;
   std::string make_label_name(const std::string& file) const;
-  ModelLookup model_lookup() const;
-  const ModelCatalog& model_catalog() const;
+  const ModelCatalog& catalog() const;
 
   HViteOptions opt_;
   const Config& cfg_;

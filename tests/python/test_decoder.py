@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import grasphtk
-from conftest import HTK, data_file, scp
+from conftest import GOLDEN, HTK, data_file, scp
 
 
 @pytest.fixture(scope="module")
@@ -45,3 +45,18 @@ def test_decoder_errors(recogniser, tmp_path):
     with pytest.raises(grasphtk.HtkError) as e:
         recogniser.decode(np.zeros((1, 33), np.float32), 100000)
     assert e.value.code == 8570
+
+
+# Cross-word triphones (tests/golden/cxnet): HVite -C config_xw -H hmmdefs
+# -S test.scp -i rec_xw.mlf -w wdnet dict tiedlist, as HTK 3.4.1 wrote it.
+def test_cross_word_triphones_equal_hvite(tmp_path):
+    cx = GOLDEN.parent / "cxnet"
+    inputs = cx / "in"
+    hs = grasphtk.load_mmf(str(inputs / "hmmdefs"), str(inputs / "tiedlist"))
+    r = grasphtk.Recogniser(hs, str(inputs / "wdnet"), str(inputs / "dict"),
+                            config=str(inputs / "config_xw"))
+    entries = {}
+    for f in (inputs / "test.scp").read_text().split():
+        entries[f[:-len(".mfc")] + ".rec"] = r.decode(grasphtk.read_parm(str(inputs / f)))
+    grasphtk.write_mlf(str(tmp_path / "rec.mlf"), entries)
+    assert (tmp_path / "rec.mlf").read_text() == (cx / "out" / "rec_xw.mlf").read_text()
