@@ -3,8 +3,8 @@
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
 #include "htkio/dict/dict.h"
+#include "htkio/dict/lattice_words.h"
 #include "htkio/slf/slf.h"
-#include "lattice/wordnet/net_check.h"
 
 namespace ghtk {
 

@@ -3,15 +3,14 @@
 #include <algorithm>
 
 #include "htkio/base/error.h"
+#include "htkio/dict/lattice_words.h"
 
 namespace ghtk {
 
 void check_lattice_words(const Lattice& lat, const Dictionary& dict) {
-  for (const auto& n : lat.nodes) {
+  require_words_in_dict(lat, dict);
+  for (const auto& n : lat.nodes)
     if (n.sublat) raise(8220, "InitPronHolders: Expand lattice before making network");
-    if (n.word == "!NULL") continue;
-    if (!dict.find(n.word)) raise(8251, "ReadLattice: Word " + n.word + " not in dict");
-  }
 }
 
 namespace {

@@ -2,7 +2,6 @@
 
 #include <set>
 
-#include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 #include "lattice/wordnet/net_queries.h"
 
@@ -29,21 +28,6 @@ NetCheck check_network(const Lattice& lat, const Dictionary* dict,
   }
   c.units_missing.assign(missing_units.begin(), missing_units.end());
   return c;
-}
-
-namespace {
-
-void require_node_words(const Lattice& lat, const Dictionary& dict) {
-  for (const Lattice& sub : lat.sublattices) require_node_words(sub, dict);
-  for (const SlfNode& n : lat.nodes)
-    if (!n.sublat && n.word != "!NULL" && !dict.find(n.word))
-      raise(8251, "ReadLattice: Word " + n.word + " not in dict");
-}
-
-}  // namespace
-
-void require_words_in_dict(const Lattice& lat, const Dictionary& dict) {
-  require_node_words(lat, dict);
 }
 
 std::string format_check(const NetCheck& c) {

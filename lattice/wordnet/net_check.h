@@ -20,12 +20,6 @@ struct NetCheck {
 NetCheck check_network(const Lattice& lat, const Dictionary* dict,
                        const std::vector<std::string>* models);
 
-// HTK reads a word network against a vocabulary: the first word (sub-
-// lattices first, as their definitions come first in the file, then the
-// nodes in order) missing from dict raises 8251 "ReadLattice: Word W not in
-// dict". HVite, HSGen and HBuild all read their networks so.
-void require_words_in_dict(const Lattice& lat, const Dictionary& dict);
-
 // The report GNet check prints, one problem a line.
 std::string format_check(const NetCheck& c);
 

@@ -1,0 +1,14 @@
+#include "htkio/dict/lattice_words.h"
+
+#include "htkio/base/error.h"
+
+namespace ghtk {
+
+void require_words_in_dict(const Lattice& lat, const Dictionary& dict) {
+  for (const Lattice& sub : lat.sublattices) require_words_in_dict(sub, dict);
+  for (const SlfNode& n : lat.nodes)
+    if (!n.sublat && n.word != "!NULL" && !dict.find(n.word))
+      raise(8251, "ReadLattice: Word " + n.word + " not in dict");
+}
+
+}  // namespace ghtk
