@@ -79,7 +79,7 @@ std::vector<Capture> simulate_corpus(const SimOptions& opt) {
   std::vector<Capture> out;
   for (bool train : {true, false})
     for (int u = 1; u <= opt.users; ++u) {
-      UserModel user = make_user(opt.seed, u, opt.variability);
+      UserModel user = make_user(u, opt.variability);
       // The glove is put on afresh for each session.
       Rng donning(opt.seed, kSessionStream, static_cast<uint64_t>(u), train ? 1 : 2);
       GloveSession session = don_glove(user, donning, opt.variability);

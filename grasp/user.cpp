@@ -14,28 +14,34 @@ enum Stream : uint64_t { kUserStream = 1 };
 bool is_flexion(int j) { return j <= kLittlePip; }
 bool is_abduction(int j) { return j >= kAbdThumbIndex && j <= kAbdRingLittle; }
 
-// How differently two people hold the same object beyond what their hand
-// sizes explain (rad, per joint and grasp class).
-constexpr double kStyleSpread = 0.12;
 // How differently two people relax their hands (rad, per joint).
 constexpr double kRestSpread = 0.05;
 // Spread of a person's habit of making a secondary contact of a grasp.
 constexpr double kHabitSpread = 0.25;
+// A careful person also makes the same contacts each time: a person of
+// this posture consistency (rad) leans towards always or never making a
+// secondary contact as p -> p^2 / (p^2 + (1-p)^2); one twice as
+// consistent with exponent 4 instead of 2.
+constexpr double kLeanConsistency = 0.085;
+// The four users are the same people for every seed: their hands and
+// habits are drawn from this fixed stream, the seed draws the sessions and
+// demonstrations (the people of seed 1 before the users were fixed).
+constexpr uint64_t kPeople = 1;
 }  // namespace
 
 const UserTraits& user_traits(int user) {
-  // hand length, joint range, speed, consistency, rest curl, fidgets/s, grip force
+  // hand length, joint range, speed, consistency, rest curl, fidgets/s, grip force, style
   static const UserTraits traits[] = {
-      {18.8, 1.00, 0.85, 0.045, 0.00, 0.15, 1.00},  // fits the glove, calm, careful and deliberate
-      {19.6, 0.95, 1.00, 0.070, 0.04, 0.35, 0.90},  // a little less careful
-      {17.6, 1.05, 1.20, 0.065, -0.03, 0.60, 1.10}, // small hand, fast and restless
-      {20.8, 0.90, 0.95, 0.050, 0.06, 0.35, 1.25},  // large hand, careful, strong grip
+      {18.8, 1.00, 0.85, 0.045, 0.00, 0.15, 1.00, 0.16},  // fits the glove, calm, careful, deliberate, a way of his own
+      {19.6, 0.95, 1.00, 0.070, 0.04, 0.35, 0.90, 0.15},  // a little less careful, a way of his own
+      {17.6, 1.05, 1.20, 0.065, -0.03, 0.60, 1.10, 0.12}, // small hand, fast and restless
+      {20.8, 0.90, 0.95, 0.050, 0.06, 0.35, 1.25, 0.10},  // large hand, careful, strong grip, textbook grasps
   };
   return traits[(user - 1) % 4];
 }
 
-UserModel make_user(uint64_t seed, int user, double variability) {
-  Rng rng(seed, kUserStream, static_cast<uint64_t>(user));
+UserModel make_user(int user, double variability) {
+  Rng rng(kPeople, kUserStream, static_cast<uint64_t>(user));
   const double v = variability;
   UserModel u;
   u.id = user;
@@ -53,7 +59,7 @@ UserModel make_user(uint64_t seed, int user, double variability) {
       // how far the fingers spread depends on the joints' range.
       if (is_flexion(j)) a *= 1.0 + v * (size - 1.0);
       if (is_abduction(j)) a *= 1.0 + v * (u.traits.joint_range - 1.0);
-      p[j] = a + rng.normal(0.0, kStyleSpread * v);
+      p[j] = a + rng.normal(0.0, u.traits.style * v);
     }
     u.grasp.push_back(p);
     std::vector<double> habit;
@@ -66,7 +72,8 @@ UserModel make_user(uint64_t seed, int user, double variability) {
         // habit leans towards always or never more than the population's
         // share does.
         h = std::clamp(h + rng.normal(0.0, kHabitSpread * v), 0.05, 0.95);
-        h = h * h / (h * h + (1.0 - h) * (1.0 - h));
+        const double lean = 2.0 * kLeanConsistency / u.traits.consistency;
+        h = std::pow(h, lean) / (std::pow(h, lean) + std::pow(1.0 - h, lean));
       }
       habit.push_back(std::clamp(h, 0.02, 0.98));
     }

@@ -20,6 +20,7 @@ struct UserTraits {
   double rest_curl;       // rad: flexion of the relaxed hand beyond the average rest
   double fidget_rate;     // small finger movements per second of rest
   double grip_force;      // relative grip force
+  double style;           // rad: how far the user's way of holding each object is from the taxonomy's
 };
 
 // The traits of user 1..4 (users beyond 4 reuse them cyclically).
@@ -47,6 +48,7 @@ struct UserModel {
   double donning_gain = 0.0;
 };
 
-UserModel make_user(uint64_t seed, int user, double variability);
+// User 1..4 (the same people for every corpus seed).
+UserModel make_user(int user, double variability);
 
 }  // namespace ghtk::grasp

@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "grasp/capture_io.h"
 #include "grasp/hand.h"
 #include "grasp/simulator.h"
+#include "grasp/user.h"
 #include "htkio/base/error.h"
 #include "tests/support/testing.h"
 
@@ -128,6 +130,27 @@ TEST(GSim, ContactPatternsFollowTheTaxonomy) {
   EXPECT_EQ(share("Lat", kTipIndex), 0.0);
   EXPECT_GT(share("Add", kMiddleRadialMiddle), 0.65);
   EXPECT_EQ(share("Add", kTipThumb), 0.0);
+}
+
+// A careful user makes the same secondary contacts each time: user 1
+// (consistency 0.045 rad) leans further towards always or never than user
+// 2 (0.070 rad), both further than the taxonomy's reliabilities.
+TEST(GSim, CarefulUsersMakeTheSameContactsMoreSurely) {
+  auto certainty = [](const UserModel& u, bool population) {
+    double sum = 0;
+    int n = 0;
+    for (size_t g = 0; g < grasp_classes().size(); ++g)
+      for (size_t k = 0; k < grasp_classes()[g].contacts.size(); ++k) {
+        double r = grasp_classes()[g].contacts[k].reliability;
+        if (r >= 0.9) continue;
+        sum += std::abs((population ? r : u.contact_habit[g][k]) - 0.5);
+        ++n;
+      }
+    return sum / n;
+  };
+  UserModel u1 = make_user(1, 1.0), u2 = make_user(2, 1.0);
+  EXPECT_GT(certainty(u1, false), certainty(u2, false));
+  EXPECT_GT(certainty(u2, false), certainty(u2, true));
 }
 
 TEST(GSim, TVIandTVIIandAddDifferMoreInContactThanInShape) {
