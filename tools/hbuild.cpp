@@ -14,12 +14,13 @@
 namespace ghtk {
 namespace {
 
-Lattice flattened_lattice(const std::string& path, const Dictionary& words) {
+Lattice flattened_lattice(const std::string& path, const Dictionary& words,
+                          const std::string& word_list) {
   Lattice in;
   const std::string text = read_file(path, 3010, "LoadLattice ", "Cannot open lattice file");
   try {
     in = parse_slf(text, path);
-    require_words_in_dict(in, words);
+    require_words_in_dict(in, words, path, word_list);
   } catch (HtkError& e) {
     e.wrap(3010, "LoadLattice : ReadLattice failed");
     throw;
@@ -32,7 +33,7 @@ Lattice build(const HBuildJob& job, const Dictionary& words, Reporter& r) {
   const std::string& f = job.source_file;
   switch (job.source) {
     case HBuildJob::Source::Lattice:
-      return flattened_lattice(f, words);
+      return flattened_lattice(f, words, job.word_list);
     case HBuildJob::Source::MatrixBigram: {
       if (trace) r.printf("Reading bigram from file %s\n", f.c_str());
       MatrixBigram bg = parse_matrix_bigram(read_source_file(f, 8110, "ReadLModel: Can't open file"), f, r);

@@ -15,7 +15,7 @@ void run_hsgen(const HSGenJob& job, Reporter& rep) {
       read_file(job.lattice_file, 3410, "GenSentences", "Can't open lattice file");
   const Lattice lat = with_frame(3410, "GenSentences: ReadLattice failed", [&] {
     Lattice l = parse_slf(text, job.lattice_file);
-    require_words_in_dict(l, dict);
+    require_words_in_dict(l, dict, job.lattice_file, job.dict_file);
     return l;
   });
   rep.print(generate_sentences(lat, dict, job.gen, job.lattice_file, job.dict_file).output);

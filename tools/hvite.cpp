@@ -6,6 +6,7 @@
 #include "htkio/base/ordered_parallel.h"
 #include "htkio/base/progress.h"
 #include "htkio/base/strings.h"
+#include "htkio/dict/lattice_words.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
 #include "htkio/slf/slf.h"
@@ -20,14 +21,13 @@ namespace {
 // HTK's ReadLattice checks every word against the dictionary as it reads:
 // its errors (8250 malformed SLF, 8251 unknown word) end in HVite's 3210
 // frame, HTK's exit status.
-template <class F>
-auto as_read_lattice(F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (HtkError& e) {
-    if (e.code() == 8250 || e.code() == 8251) throw e.wrap(3210, "DoAlignment: ReadLattice failed");
-    throw;
-  }
+Lattice read_word_net(const std::string& path, const Dictionary& dict,
+                      const std::string& dict_file) {
+  return with_frame(3210, "DoAlignment: ReadLattice failed", [&] {
+    Lattice lat = read_slf(path);
+    require_words_in_dict(lat, dict, path, dict_file);
+    return lat;
+  });
 }
 
 constexpr int T_TOP = 1;
@@ -91,12 +91,12 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   if (!opt.net_file.empty()) {
     if (!file_exists(opt.net_file))
       raise(3210, "DoRecognition: Cannot open Word Net file " + opt.net_file);
-    Lattice lat = as_read_lattice([&] { return read_slf(opt.net_file); });
+    Lattice lat = read_word_net(opt.net_file, im.dict, opt.dict_file);
     if (rep.tracing(T_TOP))
       rep.printf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
                  static_cast<int>(lat.links.size()));
     im.net = std::make_unique<Network>(
-        as_read_lattice([&] { return expand_network(lat, im.dict, catalog(), im.net_opts); }));
+        expand_network(lat, im.dict, catalog(), im.net_opts));
     for (const auto& [code, text] : network_warnings(*im.net)) rep.warning(code, text);
     if (rep.tracing(T_TOP))
       rep.printf("Created network with %d nodes / %d links\n", im.net->num_nodes(),
@@ -128,7 +128,7 @@ void HVite::process_into(const std::string& file, Workspace& ws, FileOutcome& ou
   Lattice lat;
   if (opt_.net_per_file) {
     std::string lfn = make_output_name(file, opt_.lab_in_dir, opt_.lab_in_ext);
-    lat = as_read_lattice([&] { return read_slf(lfn); });
+    lat = read_word_net(lfn, impl_->dict, opt_.dict_file);
     if (top)
       out.log += strf("Read lattice with %d nodes / %d arcs\n", static_cast<int>(lat.nodes.size()),
                       static_cast<int>(lat.links.size()));
@@ -145,7 +145,7 @@ void HVite::process_into(const std::string& file, Workspace& ws, FileOutcome& ou
                       static_cast<int>(lat.nodes.size()), static_cast<int>(lat.links.size()));
   }
   Network net =
-      as_read_lattice([&] { return expand_network(lat, impl_->dict, catalog(), impl_->net_opts); });
+      expand_network(lat, impl_->dict, catalog(), impl_->net_opts);
   for (const auto& [code, text] : network_warnings(net)) out.log += rep_.warning_line(code, text);
   const Observations obs = read_data(file);
   auto align = [&](double beam, bool restartable) {

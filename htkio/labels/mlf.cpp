@@ -288,8 +288,13 @@ Transcription LabelStore::load(const std::string& label_name, LabelFormat format
   opts.source_format = format;
   size_t entry;
   std::string file;
-  if (!impl_->find(label_name, entry, file))
-    raise(6510, "LOpen: Unable to open label file " + label_name);
+  if (!impl_->find(label_name, entry, file)) {
+    // HTK names only the file; GraspHTK adds the MLFs it searched first.
+    std::string searched;
+    for (const std::string& p : impl_->paths) searched += (searched.empty() ? "" : ", ") + p;
+    raise(6510, "LOpen: Unable to open label file " + label_name +
+                    (searched.empty() ? "" : " (no entry in " + searched + ")"));
+  }
   bool dot_ends = !impl_->entries.empty();
   if (entry != SIZE_MAX) {
     const Entry& e = impl_->entries[entry];

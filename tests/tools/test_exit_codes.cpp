@@ -5,7 +5,8 @@
 // that does not exist. The status (the outermost code modulo 256) and the
 // last frames were read from HTK 3.4.1 on the same failures, in a directory
 // laid out as here; GraspHTK's frames add the file or the system's reason
-// where HTK's leave them out.
+// where HTK's leave them out, the network and dictionary of a missing word,
+// the MLFs searched for a missing transcription.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -164,7 +165,7 @@ const Failure kFailures[] = {
       {"HVite -C config -H hmm10/hmmdefs -S test.scp -a -I nosuch.mlf dict models.lst", 110,
        "  ERROR [+6510]  LoadMasterFile: cannot open MLF nosuch.mlf\n"},
       {"HVite -C config -H hmm10/hmmdefs -S test.scp -a -I short.mlf dict models.lst", 110,
-       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/u1_test_002.lab\n"},
+       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/u1_test_002.lab (no entry in short.mlf)\n"},
       {"HHEd -C nosuch.cfg -H hmm10/hmmdefs -M out empty.hed models.lst", 40,
        "  ERROR [+5010]  ReadConfigFile: Can't open file nosuch.cfg\n"
        "  ERROR [+5020]  InitShell: ReadConfigFile failed on file nosuch.cfg\n"
@@ -203,9 +204,9 @@ const Failure kFailures[] = {
       {"HResults -I nosuch.mlf models.lst rec.mlf", 110,
        "  ERROR [+6510]  LoadMasterFile: cannot open MLF nosuch.mlf\n"},
       {"HResults -I corpus/ref.mlf models.lst nosuch.mlf", 110,
-       "  ERROR [+6510]  LOpen: Unable to open label file nosuch.mlf\n"},
+       "  ERROR [+6510]  LOpen: Unable to open label file nosuch.mlf (no entry in corpus/ref.mlf)\n"},
       {"HResults -I short.mlf models.lst rec.mlf", 110,
-       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/u1_test_002.lab\n"},
+       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/u1_test_002.lab (no entry in short.mlf, rec.mlf)\n"},
       {"HResults -S nosuch.scp -I corpus/ref.mlf models.lst", 228,
        "  ERROR [+5010]  SetScriptFile: Cannot open script file nosuch.scp\n"
        "  ERROR [+5020]  InitShell: SetScriptFile failed on file nosuch.scp\n"
@@ -240,7 +241,7 @@ const Failure kFailures[] = {
        "  ERROR [+8010]  ReadDict: Can't open file nosuch.dict\n"
        "  ERROR [+3413]  GenSentences: ReadDict failed\n"},
       {"HSGen grasp.slf short.dict", 82,
-       "  ERROR [+8251]  ReadLattice: Word SIL not in dict\n"
+       "  ERROR [+8251]  ReadLattice: Word SIL not in dict (network grasp.slf, dictionary short.dict)\n"
        "  ERROR [+3410]  GenSentences: ReadLattice failed\n"},
       {"HInit -C config -H hmm0/macros -I corpus/ref.mlf -l PoS -S train.scp -M nosuchdir proto/lr9", 73,
        "  ERROR [+2121]  HInit: Too Few Observation Sequences [2]\n"},
@@ -250,7 +251,7 @@ const Failure kFailures[] = {
        "  ERROR [+7011]  SaveHMMSet: Cannot create MMF file nosuchdir/hmmdefs (No such file or directory)\n"
        "  ERROR [+2611]  DoEdit: SaveHMMSet failed\n"},
       {"HERest -C config -H hmm10/hmmdefs -S bad.scp -I corpus/ref.mlf -M out models.lst", 110,
-       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/nosuch.lab\n"},
+       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/nosuch.lab (no entry in corpus/ref.mlf)\n"},
       {"HVite -C config -H hmm10/hmmdefs -S bad.scp -w grasp.slf dict models.lst", 178,
        "  ERROR [+6313]  OpenAsChannel: OpenParmChannel failed\n"
        "  ERROR [+6316]  OpenBuffer: OpenAsChannel failed\n"
@@ -276,7 +277,7 @@ const Failure kFailures[] = {
       {"HVite -C config -H hmm10/hmmdefs -S test.scp -a -I corpus/ref.mlf dict short.lst", 39,
        "  ERROR [+8231]  GetHCIModel: Cannot find hmm [???-]SIL[+???]\n"},
       {"HERest -C config -H hmm10/hmmdefs -S train.scp -I short.mlf -M out models.lst", 110,
-       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/u1_train_001.lab\n"},
+       "  ERROR [+6510]  LOpen: Unable to open label file corpus/data/u1_train_001.lab (no entry in short.mlf)\n"},
       {"HERest -C nosuch.cfg -H nosuch -S train.scp -I nosuch.mlf -M out models.lst", 252,
        "  ERROR [+5010]  ReadConfigFile: Can't open file nosuch.cfg\n"
        "  ERROR [+5020]  InitShell: ReadConfigFile failed on file nosuch.cfg\n"
@@ -298,12 +299,12 @@ const Failure kFailures[] = {
        "  ERROR [+5010]  InitSource: Cannot open source file nosuch.acc\n"
        "  ERROR [+7110]  LoadAccs: Can't open file nosuch.acc\n"},
       {"HVite -C config -H hmm10/hmmdefs -S test.scp -w grasp.slf short.dict models.lst", 3210,
-       "  ERROR [+8251]  ReadLattice: Word SIL not in dict\n"
+       "  ERROR [+8251]  ReadLattice: Word SIL not in dict (network grasp.slf, dictionary short.dict)\n"
        "  ERROR [+3210]  DoAlignment: ReadLattice failed\n"},
       {"HBuild -x nosuch.slf models.lst out.slf", 3010,
        "  ERROR [+3010]  LoadLattice : Cannot open lattice file nosuch.slf\n"},
       {"HBuild -x grasp.slf short.dict out.slf", 3010,
-       "  ERROR [+8251]  ReadLattice: Word SIL not in dict\n"
+       "  ERROR [+8251]  ReadLattice: Word SIL not in dict (network grasp.slf, dictionary short.dict)\n"
        "  ERROR [+3010]  LoadLattice : ReadLattice failed\n"},
 };
 
