@@ -8,6 +8,7 @@
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 
@@ -72,6 +73,7 @@ LoadedModel load_trainer_model(const TrainJob& job, int load_code, int code, con
   m.mcfg = MmfConfig::from_config(*job.config);
   m.hs = with_frame(load_code, strf("%s: LoadHMMSet failed", where),
                     [&] { return load_single_hmm(job.mmf_files, job.model_file, m.mcfg, &rep); });
+  check_input_xform(m.hs, true);
   if (m.hs.kind == HSetKind::Tied || m.hs.kind == HSetKind::Discrete)
     raise(code, strf("%s: only continuous-density models are supported", where));
   m.hmm = m.hs.find_physical(strip_extension(base_name(job.model_file)));

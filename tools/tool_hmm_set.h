@@ -15,7 +15,15 @@ struct ToolHmmSource {
   std::vector<std::string> mmf_files;  // -H
   std::string hmm_list;
   std::string hmm_dir, hmm_ext;        // -d, -x
+  bool reads_observations = true;      // false for HHEd
 };
+
+// HTK's SetParmHMMSet on a set with an input transform: only one full
+// block is taken (HtkError 999), and the transform's MMFIDMASK must match
+// the set's <HMMSETID> if it has one (6396). Our observation readers do not apply
+// input transforms yet, so a tool reading observations refuses such a set
+// (999) instead of decoding without it.
+void check_input_xform(const HmmSet& hs, bool reads_observations);
 
 void load_tool_hmm_set(HmmSet& hs, const ToolHmmSource& src, const MmfConfig& cfg, int code,
                        Reporter& rep);

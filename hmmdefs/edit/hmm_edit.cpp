@@ -12,9 +12,11 @@
 #include "hmmdefs/edit/tying.h"
 #include "hmmdefs/mmf/hmmlist.h"
 #include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/mmf/mmf_parser.h"
 #include "hmmdefs/model/itemlist.h"
 #include "hmmdefs/model/likelihood.h"
 #include "htkio/base/error.h"
+#include "htkio/base/files.h"
 #include "htkio/base/report.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parmkind.h"
@@ -127,7 +129,30 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "PR") project();
   else if (cmd == "DP") duplicate();
   else if (cmd == "MT") make_triphones();
+  else if (cmd == "XF") set_input_xform();
   else raise(2650, strf("DoEdit: Command %s not recognised (in %s)", cmd.c_str(), name.c_str()));
+}
+
+// XF: HTK's InputXFormCommand. The macro is named after the file (path
+// dropped, extension kept); a set that has that ~j macro already keeps it
+// and the file is not read. A missing file is HTK's "Failed to find".
+void HmmEditor::set_input_xform() {
+  const std::string fn = read_string("XF input Xform file name");
+  if (rep_.tracing(T_BID)) rep_.printf("\nXF %s\n Setting HMMSet input XForm\n", fn.c_str());
+  const std::string name = base_name(fn);
+  InputXFormPtr xf = hs_.find_input_xform(name);
+  if (!xf) {
+    std::string text;
+    try {
+      text = read_file(fn, 5010, "InitSource");
+    } catch (HtkError&) {
+      raise_fatal(7035, "Failed to find macroname " + name);
+    }
+    MmfSource src(fn, std::move(text), false);
+    xf = MmfParser(hs_, src, &rep_).load_xform_file(name);
+  }
+  ++xf->nuse;
+  hs_.input_xform = xf;
 }
 
 // AT/RT: HTK's EditTransMat, in single precision as HTK.

@@ -37,6 +37,7 @@
 //   DP types n id1 ..    duplicate the set, names suffixed by the ids
 //   MT listfile          make triphones from left and right biphones
 //   PR                   project a semi-tied set (rejected: no HLT here)
+//   XF file              attach the input transform of a file (~j macro)
 // Trace lines (HTK's -T 1 lines of each command) go to the Reporter.
 #pragma once
 #include <string>
@@ -75,6 +76,7 @@ class HmmEditor {
 
  private:
   void edit_trans(bool adding);
+  void set_input_xform();
   void mix_up();
   void tie();
   void untie();

@@ -28,6 +28,7 @@ struct MmfConfig {
   std::string orphan_mac_file = "newMacros";  // HMODEL: ORPHANMACFILE
   bool natural_read_order = false;   // NATURALREADORDER (binary MMFs)
   bool natural_write_order = false;  // NATURALWRITEORDER
+  bool save_input_xform = true;      // HMODEL: SAVEINPUTXFORM
   static MmfConfig from_config(const Config& cfg);
 };
 

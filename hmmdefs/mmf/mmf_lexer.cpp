@@ -176,24 +176,43 @@ bool MmfSource::read_short(short& v, bool binary) {
     v = static_cast<short>(u);
     return true;
   }
+  long x = 0;
+  if (!read_long(x)) return false;
+  v = static_cast<short>(x);  // scanf's %d into an int, then stored as short
+  return true;
+}
+
+bool MmfSource::read_u32(uint32_t& u) {
+  if (pos_ + 4 > data_.size()) return false;
+  const unsigned char* b = reinterpret_cast<const unsigned char*>(data_.data() + pos_);
+  pos_ += 4;
+  u = natural_ ? (uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24)
+               : (uint32_t(b[0]) << 24 | uint32_t(b[1]) << 16 | uint32_t(b[2]) << 8 | uint32_t(b[3]));
+  return true;
+}
+
+bool MmfSource::read_long(long& v) {
   if (pos_ >= data_.size()) return false;
   const char* start = data_.c_str() + pos_;
   char* end = nullptr;
-  errno = 0;
-  long x = std::strtol(start, &end, 10);
+  v = std::strtol(start, &end, 10);
   if (end == start) return false;
   pos_ += end - start;
-  v = static_cast<short>(x);  // scanf's %d into an int, then stored as short
+  return true;
+}
+
+bool MmfSource::read_int(int& v, bool binary) {
+  uint32_t u = 0;
+  long x = 0;
+  if (binary ? !read_u32(u) : !read_long(x)) return false;
+  v = binary ? static_cast<int>(u) : static_cast<int>(x);
   return true;
 }
 
 bool MmfSource::read_float(float& v, bool binary) {
   if (binary) {
-    if (pos_ + 4 > data_.size()) return false;
-    const unsigned char* b = reinterpret_cast<const unsigned char*>(data_.data() + pos_);
-    pos_ += 4;
-    uint32_t u = natural_ ? (uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24)
-                          : (uint32_t(b[0]) << 24 | uint32_t(b[1]) << 16 | uint32_t(b[2]) << 8 | uint32_t(b[3]));
+    uint32_t u = 0;
+    if (!read_u32(u)) return false;
     std::memcpy(&v, &u, 4);
     return true;
   }

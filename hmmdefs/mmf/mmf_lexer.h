@@ -57,6 +57,7 @@ class MmfSource {
   bool read_string(std::string& s);
   // Numbers after a keyword; false if none could be read.
   bool read_short(short& v, bool binary);
+  bool read_int(int& v, bool binary);  // 4 bytes in binary (transforms)
   bool read_float(float& v, bool binary);
   bool read_floats(float* v, int n, bool binary);
   // False if the rest of the file is too short to hold n numbers, so that
@@ -69,6 +70,8 @@ class MmfSource {
  private:
   int get() { return pos_ < data_.size() ? static_cast<unsigned char>(data_[pos_++]) : -1; }
   void unget() { if (pos_ > 0) --pos_; }
+  bool read_u32(uint32_t& u);  // 4 binary bytes in the file's order
+  bool read_long(long& v);     // a text integer
 
   std::string name_;
   std::string data_;

@@ -73,7 +73,10 @@ void MmfParser::get_option(int& nstate) {
       o.cov_kind = ck;
       break;
     }
-    case Sym::InputXForm: case Sym::ParentXForm: case Sym::ProjSize:
+    case Sym::InputXForm:
+      get_option_input_xform();
+      return;  // the transform's parser has read the next token
+    case Sym::ParentXForm: case Sym::ProjSize:
       src_.error(strf("GetOption: <%s> (adaptation transforms) is not supported", sym_name(tok_.sym)));
     default:
       src_.error("GetOption: Ilegal Option Symbol");
@@ -377,6 +380,11 @@ void MmfParser::load_all_macros(int fidx, bool allow_others, bool adopt_models) 
         get_hmm_def(dropped, nstate_);
         hs_.opts = saved;
       }
+      continue;
+    }
+    if (type == 'j') {  // input transforms come before the options
+      next();
+      define_input_xform(name, fidx);
       continue;
     }
     if (!hs_.opts.frozen)

@@ -21,6 +21,10 @@ class MmfParser {
   // The body of a single-model file: optional ~o and ~h "name", then the
   // model (HTK LoadHMMSet's per-file part).
   void load_model_file(HmmDef& hmm);
+  // HTK LoadInputXForm for HHEd's XF: the ~j macros of a transform file,
+  // or its one transform without a header, defined as macro `name`
+  // unless the set already has it; returns macro `name`.
+  InputXFormPtr load_xform_file(const std::string& name);
 
  private:
   void next() { tok_ = src_.get_token(); }
@@ -38,6 +42,15 @@ class MmfParser {
   TriMatPtr get_covar();
   TransPtr get_trans_mat();
   MacroEntry& get_structure(char type);
+  // Input transforms (mmf_parser_xform.cpp).
+  std::vector<float> get_floats(int n, const char* what);
+  std::vector<float> get_bias();
+  XFormBlock get_transform();
+  void get_block_info(LinXForm& xf);
+  LinXForm get_lin_xform();
+  InputXFormPtr get_input_xform();
+  void get_option_input_xform();
+  void define_input_xform(const std::string& name, int fidx);
 
   HmmSet& hs_;
   MmfSource& src_;

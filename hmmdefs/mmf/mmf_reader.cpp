@@ -22,6 +22,7 @@ MmfConfig MmfConfig::from_config(const Config& cfg) {
   c.orphan_mac_file = cfg.string_or("HMODEL", "ORPHANMACFILE", c.orphan_mac_file);
   c.natural_read_order = cfg.bool_or("HSHELL", "NATURALREADORDER", c.natural_read_order);
   c.natural_write_order = cfg.bool_or("HSHELL", "NATURALWRITEORDER", c.natural_write_order);
+  c.save_input_xform = cfg.bool_or("HMODEL", "SAVEINPUTXFORM", c.save_input_xform);
   return c;
 }
 

@@ -79,6 +79,7 @@ void save_in_one_file(HmmSet& hs, const std::string& path) {
   int fidx = static_cast<int>(hs.mmfs.size());
   for (MacroEntry* m : hs.table_order())
     if (m->type != 'l') m->fidx = fidx;
+  for (const InputXFormPtr& x : hs.input_xform_macros) x->fidx = fidx;
 }
 
 void save_hmm_set(HmmSet& hs, const std::string& hmm_dir, const std::string& hmm_ext,

@@ -1,6 +1,7 @@
 // Writing HMM definitions exactly as HTK's HModel does (PutHMMDef and
 // friends): text numbers as " %e", binary as big-endian (or natural order)
 // after ':'+symbol keywords, macros referenced by name.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -15,7 +16,8 @@ namespace {
 
 class Writer {
  public:
-  Writer(const HmmSet& hs, bool binary, bool natural) : hs_(hs), bin_(binary), natural_(natural) {}
+  Writer(const HmmSet& hs, bool binary, const MmfConfig& cfg)
+      : hs_(hs), bin_(binary), natural_(cfg.natural_write_order), save_xform_(cfg.save_input_xform) {}
   std::string out;
 
   void nl() {
@@ -48,6 +50,16 @@ class Writer {
     }
     uint32_t u;
     std::memcpy(&u, &v, 4);
+    word(u);
+  }
+  void num(int v) {  // transforms' sizes: 4 bytes in binary
+    if (!bin_) {
+      out += strf(" %d", v);
+      return;
+    }
+    word(static_cast<uint32_t>(v));
+  }
+  void word(uint32_t u) {
     char b[4] = {static_cast<char>(u >> 24), static_cast<char>(u >> 16), static_cast<char>(u >> 8),
                  static_cast<char>(u)};
     if (natural_) {
@@ -77,6 +89,8 @@ class Writer {
   void state(const StateInfo& si, bool in_macro);
   void trans(const TransMat& t, bool in_macro);
   void hmm(const HmmDef& h);
+  void lin_xform(const LinXForm& xf);
+  void input_xform(const InputXForm& xf, bool in_macro);
 
  private:
   bool header(char type, const std::string& macro, bool in_macro) {
@@ -84,7 +98,7 @@ class Writer {
     return macro.empty() || in_macro;
   }
   const HmmSet& hs_;
-  bool bin_, natural_;
+  bool bin_, natural_, save_xform_;
 };
 
 void Writer::options() {
@@ -103,6 +117,63 @@ void Writer::options() {
   out += "<" + kind_to_string(o.parm_kind) + ">";
   if (o.cov_kind != CovKind::Null) out += std::string("<") + cov_kind_name(o.cov_kind) + ">";
   nl();
+  if (save_xform_ && hs_.input_xform) {
+    sym(Sym::InputXForm);
+    input_xform(*hs_.input_xform, false);
+  }
+}
+
+void Writer::lin_xform(const LinXForm& xf) {
+  sym(Sym::VecSize);
+  num(xf.vec_size);
+  nl();
+  if (!xf.bias.empty()) {
+    sym(Sym::Offset);
+    nl();
+    sym(Sym::Bias);
+    num(static_cast<short>(xf.bias.size()));
+    nl();
+    floats(xf.bias.data(), static_cast<int>(xf.bias.size()));
+  }
+  if (xf.log_det != 0.0f) {
+    sym(Sym::LogDet);
+    num(xf.log_det);
+    nl();
+  }
+  sym(Sym::BlockInfo);
+  num(static_cast<int>(xf.block_size.size()));
+  for (int b : xf.block_size) num(b);
+  nl();
+  for (size_t i = 0; i < xf.blocks.size(); ++i) {
+    const XFormBlock& b = xf.blocks[i];
+    sym(Sym::Block);
+    num(static_cast<int>(i + 1));
+    nl();
+    sym(Sym::XForm);
+    num(static_cast<short>(b.rows));
+    num(static_cast<short>(b.cols));
+    nl();
+    for (int r = 0; r < b.rows; ++r) floats(b.m.data() + static_cast<size_t>(r) * b.cols, b.cols);
+  }
+  if (!xf.var_floor.empty()) {
+    sym(Sym::Variance);
+    num(static_cast<short>(xf.var_floor.size()));
+    nl();
+    floats(xf.var_floor.data(), static_cast<int>(xf.var_floor.size()));
+  }
+}
+
+// HTK PutInputXForm: the mask and kind are text even in binary files.
+void Writer::input_xform(const InputXForm& xf, bool in_macro) {
+  if (xf.nuse > 0 || in_macro) macro_header('j', xf.macro);
+  if (xf.nuse > 0 && !in_macro) return;
+  sym(Sym::MmfIdMask);
+  out += " " + xf.mmf_id_mask + " ";
+  out += "<" + kind_to_string(xf.pkind) + ">";
+  if (xf.pre_qual) sym(Sym::PreQual);
+  nl();
+  sym(Sym::LinXForm);
+  lin_xform(xf.xform);
 }
 
 void Writer::vec(char type, Sym kw, const ParamVec& v, bool in_macro) {
@@ -223,8 +294,24 @@ void Writer::hmm(const HmmDef& h) {
 
 }  // namespace
 
+// The ~j macros MMF fidx holds (the first MMF also those read from their
+// own files), in HTK's table order: by hash bucket, newest first.
+static std::vector<const InputXForm*> input_xforms_of(const HmmSet& hs, int fidx) {
+  std::vector<std::pair<uint32_t, size_t>> keys;
+  const auto& all = hs.input_xform_macros;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (all[i]->nuse > 0 && (all[i]->fidx == fidx || (fidx == 1 && all[i]->fidx < 0)))
+      keys.emplace_back(macro_hash(all[i]->macro), all.size() - i);
+  std::sort(keys.begin(), keys.end());
+  std::vector<const InputXForm*> out;
+  for (const auto& k : keys) out.push_back(all[all.size() - k.second].get());
+  return out;
+}
+
 std::string format_mmf(const HmmSet& hs, int fidx, bool binary, const MmfConfig& cfg) {
-  Writer w(hs, binary, cfg.natural_write_order);
+  Writer w(hs, binary, cfg);
+  if (cfg.save_input_xform)
+    for (const InputXForm* x : input_xforms_of(hs, fidx)) w.input_xform(*x, true);
   w.out += "~o\n";
   w.options();
   std::vector<const MacroEntry*> order = hs.table_order();
@@ -251,7 +338,7 @@ std::string format_mmf(const HmmSet& hs, int fidx, bool binary, const MmfConfig&
 }
 
 std::string format_hmm_file(const HmmSet& hs, const HmmDef& hmm, bool binary, const MmfConfig& cfg) {
-  Writer w(hs, binary, cfg.natural_write_order);
+  Writer w(hs, binary, cfg);
   if (cfg.save_glob_opts) {
     w.out += "~o\n";
     w.options();

@@ -252,4 +252,10 @@ void rename_hmm(HmmSet& hs, HmmDef& hmm, const std::string& name) {
   hmm.name = name;
 }
 
+InputXFormPtr HmmSet::find_input_xform(const std::string& name) const {
+  for (const InputXFormPtr& x : input_xform_macros)
+    if (x->macro == name) return x;
+  return nullptr;
+}
+
 }  // namespace ghtk

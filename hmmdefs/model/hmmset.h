@@ -20,6 +20,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hmmdefs/model/input_xform.h"
 #include "htkio/base/log_math.h"
 
 #include "htkio/parm/parmkind.h"  // ParmKind: HTK parameter kind codes
@@ -172,6 +173,12 @@ class HmmSet {
   // The MMF (fidx) that macros and models made by editing belong to: 0 (a
   // home is found when saving) unless HHEd's UF names one.
   int edit_fidx = 0;
+  // The input transform of the set (<INPUTXFORM> in ~o), or null.
+  InputXFormPtr input_xform;
+  // The ~j macros, kept apart from the table because nothing but the
+  // options refers to them; in definition order.
+  std::vector<InputXFormPtr> input_xform_macros;
+  InputXFormPtr find_input_xform(const std::string& name) const;
 
   // ---- macro table ----
   // Adds an empty entry (the caller sets its pointer and names the

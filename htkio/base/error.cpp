@@ -14,6 +14,8 @@ HtkError& HtkError::wrap(int code, const std::string& text) {
 
 void raise(int code, const std::string& text) { throw HtkError(code, text); }
 
+void raise_fatal(int code, const std::string& text) { throw HtkFatalError(code, text); }
+
 std::string format_fatal(const HtkError& e, const std::string& tool) {
   std::string out;
   for (const auto& f : e.frames()) {

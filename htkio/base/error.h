@@ -27,12 +27,22 @@ class HtkError : public std::runtime_error {
 
 [[noreturn]] void raise(int code, const std::string& text);
 
+// An error HTK raises with HError deep inside a call (fatal on the spot),
+// so no caller adds its frame: with_frame passes it on unchanged.
+class HtkFatalError : public HtkError {
+ public:
+  using HtkError::HtkError;
+};
+[[noreturn]] void raise_fatal(int code, const std::string& text);
+
 // Runs f(); an HtkError leaving it gets the caller's outer frame, as HTK's
 // tools chain a failed call ("Main: ReadDict failed").
 template <class F>
 auto with_frame(int code, const std::string& text, F&& f) -> decltype(f()) {
   try {
     return f();
+  } catch (HtkFatalError&) {
+    throw;
   } catch (HtkError& e) {
     e.wrap(code, text);
     throw;
