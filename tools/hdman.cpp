@@ -11,13 +11,6 @@
 namespace ghtk {
 namespace {
 
-// HShell's InitSource failure, wrapped as the caller reports it.
-std::string read_source(const std::string& path, int code, const std::string& what) {
-  if (!file_exists(path))
-    throw HtkError(5010, "InitSource: Cannot open source file " + path).wrap(code, what + path);
-  return read_file(path, code, "InitSource");
-}
-
 // HTK's MakeFN: the name in dir (when given) or where it stands.
 std::string script_path(const std::string& name, const std::string& dir) {
   return dir.empty() ? name : join_path(dir, base_name(name));
@@ -38,7 +31,7 @@ DictScript load_script(const std::string& path, bool is_input, std::string* log,
     if (log) *log += "WARNING: no script file " + path + "\n";
     return {};
   }
-  DictScript s = parse_dict_script(read_source(path, 1410, "ReadScript: Can't open file "), path,
+  DictScript s = parse_dict_script(read_source_file(path, 1410, "ReadScript: Can't open file"), path,
                                    is_input);
   if (rep.tracing(kDictScripts)) rep.print(describe_dict_script(s, path));
   return s;
@@ -82,18 +75,18 @@ class HDManRun {
   void load_lists(DictMergeOptions& mo) {
     if (!job_.word_list_file.empty())
       mo.word_list = read_word_column(
-          read_source(job_.word_list_file, 1410, "LoadWordList: Can't open file "), job_.word_list_file);
+          read_source_file(job_.word_list_file, 1410, "LoadWordList: Can't open file"), job_.word_list_file);
     if (job_.defined_phones_file.empty()) return;
     if (rep_.tracing(kDictNewPhones))
       rep_.printf("Loading predefined phones from file %s\n", job_.defined_phones_file.c_str());
     mo.defined_phones = read_word_column(
-        read_source(job_.defined_phones_file, 1410, "LoadPhoneList: Can't open file "),
+        read_source_file(job_.defined_phones_file, 1410, "LoadPhoneList: Can't open file"),
         job_.defined_phones_file);
   }
 
   std::pair<std::unique_ptr<DictSource>, DictScript> open_source(size_t i) {
     const std::string& path = job_.sources[i];
-    std::string text = read_source(path, 1410, "CreateBuffer: Can't open file ");
+    std::string text = read_source_file(path, 1410, "CreateBuffer: Can't open file");
     DictScript script = load_script(script_path(path + ".ded", job_.script_dir), true, log_ptr(), rep_);
     DictSourceOptions so;
     so.comment_chars = job_.comment_chars;

@@ -74,13 +74,7 @@ void HmmEditor::duplicate() {
 // LS: HTK's LoadStatsFile: "index name count occ2 occ3 ..." per model.
 void HmmEditor::load_stats(const std::string& file, bool ls_command) {
   if (ls_command && rep_.tracing(T_BID)) rep_.printf("\nLS %s\n Loading state occupation stats\n", file.c_str());
-  std::string text;
-  try {
-    text = read_file(file, 5010, "InitSource");
-  } catch (HtkError&) {
-    throw HtkError(5010, "InitSource: Cannot open source file " + file)
-        .wrap(7210, "LoadStatsFile: Can't open file " + file);
-  }
+  const std::string text = read_source_file(file, 7210, "LoadStatsFile: Can't open file");
   int lines = 0;
   long occ_n = 0;
   double occ_sum = 0.0;

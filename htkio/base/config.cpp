@@ -83,12 +83,7 @@ namespace {
 
 // A config file's text, with HTK's two frames when it cannot be opened.
 std::string read_config_file(const std::string& path) {
-  try {
-    return read_file(path, 5010, "InitSource");
-  } catch (HtkError&) {
-    throw HtkError(5010, "InitSource: Cannot open source file " + path)
-        .wrap(5010, "ReadConfigFile: Can't open file " + path);
-  }
+  return read_source_file(path, 5010, "ReadConfigFile: Can't open file");
 }
 
 }  // namespace

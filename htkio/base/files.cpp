@@ -24,13 +24,8 @@ std::string read_file(const std::string& path, int code, const char* function, c
 }
 
 std::string read_source_file(const std::string& path, int code, const char* failure) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw HtkError(5010, "InitSource: Cannot open source file " + path)
-        .wrap(code, strf("%s %s", failure, path.c_str()));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return with_frame(code, strf("%s %s", failure, path.c_str()),
+                    [&] { return read_file(path, 5010, "InitSource", "Cannot open source file"); });
 }
 
 bool file_exists(const std::string& path) {
