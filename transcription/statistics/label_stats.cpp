@@ -81,15 +81,21 @@ std::string LabelStats::durations() const {
 }
 
 // HTK sorts by count, ties by descending list position (HTK's qsort, a
-// merge sort, keeps the table order of ties beyond that), then lists the
-// counts up to limit.
-std::string LabelStats::logical_counts(int limit) const {
-  std::vector<const Logical*> v;
-  for (size_t i = 1; i < lab_.size(); ++i) v.push_back(&lab_[i]);
-  std::stable_sort(v.begin(), v.end(), [&](const Logical* a, const Logical* b) {
+// merge sort, keeps the table order of ties beyond that); the printouts
+// list the counts up to their limit.
+template <class Entry>
+std::vector<const Entry*> LabelStats::by_count(const std::vector<Entry>& table) const {
+  std::vector<const Entry*> v;
+  for (size_t i = 1; i < table.size(); ++i) v.push_back(&table[i]);
+  std::stable_sort(v.begin(), v.end(), [&](const Entry* a, const Entry* b) {
     if (a->count != b->count) return a->count < b->count;
     return index_of(a->name) > index_of(b->name);
   });
+  return v;
+}
+
+std::string LabelStats::logical_counts(int limit) const {
+  const std::vector<const Logical*> v = by_count(lab_);
   std::string s = "\nLogical Model Counts:\n       Label   LCount   PCount\n";
   for (const Logical* l : v) {
     if (l->count > limit) break;
@@ -99,12 +105,7 @@ std::string LabelStats::logical_counts(int limit) const {
 }
 
 std::string LabelStats::physical_counts(int limit) const {
-  std::vector<const Physical*> v;
-  for (size_t i = 1; i < phys_.size(); ++i) v.push_back(&phys_[i]);
-  std::stable_sort(v.begin(), v.end(), [&](const Physical* a, const Physical* b) {
-    if (a->count != b->count) return a->count < b->count;
-    return index_of(a->name) > index_of(b->name);
-  });
+  const std::vector<const Physical*> v = by_count(phys_);
   std::string s = "\nPhysical Model Counts:\n       Label   PCount\n";
   for (const Physical* p : v) {
     if (p->count > limit) break;

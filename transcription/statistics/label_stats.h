@@ -63,6 +63,9 @@ class LabelStats {
     int count = 0;
   };
   int index_of(const std::string& name) const;
+  // The entries after "!NULL" in HTK's order of its count printouts.
+  template <class Entry>
+  std::vector<const Entry*> by_count(const std::vector<Entry>& table) const;
 
   LabelStatsOptions opt_;
   std::vector<Logical> lab_;
