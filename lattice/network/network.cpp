@@ -29,7 +29,6 @@ class Builder {
       : lat_(lat), dict_(dict), models_(models), opt_(opt) {}
 
   Network build() {
-    check_lattice_words(lat_, dict_);
     lm_ = share_lm(lat_, opt_);
     const int nn = static_cast<int>(lat_.nodes.size());
     insts_.resize(nn);
