@@ -27,11 +27,6 @@ std::string first_fields(const std::string& text, int n) {
   return out;
 }
 
-std::string without_date(const std::string& text) {
-  auto at = text.find("  Date:");
-  return at == std::string::npos ? text : text.substr(0, at) + text.substr(text.find('\n', at) + 1);
-}
-
 test::RunResult run_recipe(const std::string& path, const std::string& dir) {
   return test::run("PATH=" + path + ":$PATH " + recipe() + " --data " + golden("in") + " --out run", dir);
 }
@@ -45,8 +40,8 @@ TEST(TutorialRecipe, MatchesHtkFromCodedFiles) {
   for (const char* f : {"dict", "monophones1", "phones0.mlf", "aligned.mlf", "wintri.mlf", "triphones1",
                         "fulllist", "trees", "tiedlist"})
     EXPECT_EQ(test::slurp(dir / ("run/" + std::string(f))), test::slurp(golden("out/" + std::string(f)))) << f;
-  EXPECT_EQ(without_date(test::slurp(dir / "run/logs/hresults.log")),
-            without_date(test::slurp(golden("out/hresults.log"))));
+  EXPECT_EQ(test::without_date(test::slurp(dir / "run/logs/hresults.log")),
+            test::without_date(test::slurp(golden("out/hresults.log"))));
   // Words and times; the scores agree to ~3e-5 (HTK's float accumulators).
   EXPECT_EQ(first_fields(test::slurp(dir / "run/recout.mlf"), 3),
             first_fields(test::slurp(golden("out/recout.mlf")), 3));

@@ -37,6 +37,11 @@ void spit(const std::string& path, const std::string& data) {
   out << data;
 }
 
+std::string without_date(const std::string& text) {
+  auto at = text.find("  Date:");
+  return at == std::string::npos ? text : text.substr(0, at) + text.substr(text.find('\n', at) + 1);
+}
+
 RunResult run(const std::string& command, const std::string& cwd) {
   TempDir capture;
   std::string out = capture / "out", err = capture / "err";

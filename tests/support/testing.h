@@ -34,6 +34,10 @@ struct RunResult {
 // (there the sanitizer's own allocation limit catches the same mistake).
 std::string memory_limit();
 
+// HResults' output without its "  Date:" line, the only part that is not
+// deterministic.
+std::string without_date(const std::string& hresults_output);
+
 // Runs a shell command line in directory cwd ("" = current), capturing
 // stdout and stderr.
 RunResult run(const std::string& command, const std::string& cwd = "");
