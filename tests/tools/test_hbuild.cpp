@@ -3,6 +3,10 @@
 // inlined run had them in word-list order, the order we always use.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <regex>
+#include <sstream>
+
 #include "htkio/base/files.h"
 #include "lattice/wordnet/net_queries.h"
 #include "lattice/wordnet/word_loop.h"
@@ -61,6 +65,36 @@ J=4     S=3    E=5    l=0.00
 J=5     S=4    E=6    l=0.00     
 J=6     S=5    E=6    l=0.00     
 )TXT");
+}
+
+// A word loop's arcs as (start, end, likelihood) with each word node named
+// by its word (the four !NULL nodes by their number, which HTK fixes), sorted:
+// equal for two loops that differ only in the numbering of their words.
+std::vector<std::string> loop_arcs(const std::string& slf) {
+  static const std::regex node(R"(^I=(\d+)\s+W=(\S+))"), arc(R"(^J=\d+\s+S=(\d+)\s+E=(\d+)\s+l=(\S+))");
+  std::vector<std::string> names, arcs;
+  std::istringstream in(slf);
+  std::smatch m;
+  for (std::string line; std::getline(in, line);) {
+    if (std::regex_search(line, m, node)) {
+      names.push_back(m[2] == "!NULL" ? "!NULL#" + m[1].str() : m[2].str());
+    } else if (std::regex_search(line, m, arc)) {
+      arcs.push_back(names.at(std::stoul(m[1])) + " " + names.at(std::stoul(m[2])) + " " + m[3].str());
+    }
+  }
+  std::sort(arcs.begin(), arcs.end());
+  return arcs;
+}
+
+TEST(HBuildTool, HundredWordLoopIsHtksUpToWordOrder) {
+  t::TempDir tmp;
+  auto r = t::run(t::tool("HBuild") + " " + t::source("tests/golden/hbuild/words100") + " " + tmp / "loop.slf");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string ours = t::slurp(tmp / "loop.slf"), htk = t::slurp(t::source("tests/golden/hbuild/loop100.slf"));
+  EXPECT_EQ(ours.substr(0, ours.find("I=")), htk.substr(0, htk.find("I=")));  // version, sizes
+  const auto arcs = loop_arcs(ours);
+  EXPECT_EQ(arcs.size(), 203u);
+  EXPECT_EQ(arcs, loop_arcs(htk));
 }
 
 TEST(HBuildTool, Errors) {
