@@ -7,8 +7,14 @@
 //   herest_bench [--utts N] [--keep DIR] [--htk /path/to/HTK/HERest] [--ours /path/to/HERest]
 //
 // With --htk (and --ours) both tools are also run on the same files as
-// whole processes, side by side, and their throughputs printed. Data
-// files are streamed: memory does not grow with the corpus size.
+// whole processes, side by side, and their throughputs and peak memory
+// printed, and so is the peak memory of HVite -a on the same MLF (the
+// HVite beside each HERest, if there is one). Data files are streamed:
+// memory does not grow with the corpus size.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +38,32 @@ using namespace ghtk;
 namespace {
 
 constexpr int kDim = 33;
+
+struct ProcessRun {
+  int status = -1;
+  double seconds = 0;
+  long peak_kb = 0;  // the largest resident set of the command's processes
+};
+
+// Runs a shell command and measures it: wait4 gives the peak RSS of that
+// child (and of what it waited for), where std::system would not.
+ProcessRun run_process(const std::string& cmd) {
+  ProcessRun r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int st = 0;
+  struct rusage ru {};
+  if (pid > 0 && ::wait4(pid, &st, 0, &ru) == pid) {
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+    r.peak_kb = ru.ru_maxrss;
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
 
 struct Proto {
   std::string name;
@@ -182,6 +214,9 @@ int main(int argc, char** argv) {
   }
   write_file_atomic(dir + "/train.mlf", mlf);
   write_file_atomic(dir + "/train.scp", scp);
+  std::string dict;  // each model a word, for HVite -a
+  for (const Proto& p : protos) dict += p.name + " " + p.name + "\n";
+  write_file_atomic(dir + "/dict", dict);
   // Initial models: the generating means moved a little, a wider variance.
   for (Proto& p : protos)
     for (double& m : p.mean) m += 0.02 * gauss(rng);
@@ -222,19 +257,30 @@ int main(int argc, char** argv) {
     const std::string cmd = exe + " -C " + dir + "/config -I " + dir + "/train.mlf -t 250 150 1000 -m 1 -S " +
                             dir + "/train.scp -H " + dir + "/hmm0 -M " + dir + "/out " + dir +
                             "/models.lst > /dev/null";
-    const auto t0 = std::chrono::steady_clock::now();
-    const int rc = std::system(cmd.c_str());
-    const double sec = seconds_since(t0);
-    std::printf("%s (whole process): %.3f s, %.0f frames/s%s\n", label.c_str(), sec,
-                total_frames / sec, rc ? " [FAILED]" : "");
-    return total_frames / sec;
+    const ProcessRun run = run_process(cmd);
+    std::printf("%s (whole process): %.3f s, %.0f frames/s, peak RSS %ld KB%s\n", label.c_str(), run.seconds,
+                total_frames / run.seconds, run.peak_kb, run.status ? " [FAILED]" : "");
+    return total_frames / run.seconds;
+  };
+  // HVite -a over the same MLF (HVite beside each HERest): its peak memory.
+  auto run_align = [&](const std::string& herest, const std::string& label) {
+    const std::string hvite = dir_of(herest) + "HVite";
+    if (!file_exists(hvite)) return;
+    const std::string cmd = hvite + " -C " + dir + "/config -a -I " + dir + "/train.mlf -H " + dir + "/hmm0 -i " +
+                            dir + "/out/aligned.mlf -S " + dir + "/train.scp " + dir + "/dict " + dir +
+                            "/models.lst > /dev/null";
+    const ProcessRun run = run_process(cmd);
+    std::printf("%s -a (whole process): %.3f s, peak RSS %ld KB%s\n", label.c_str(), run.seconds, run.peak_kb,
+                run.status ? " [FAILED]" : "");
   };
   if (!htk.empty()) {
     const double h = run_tool(htk, "HTK 3.4.1 HERest");
+    run_align(htk, "HTK 3.4.1 HVite");
     if (!ours.empty()) {
       const double o = run_tool(ours, "GraspHTK HERest -N 1");
       run_tool(ours + " -N 2", "GraspHTK HERest -N 2");
       std::printf("speed-up over HTK (1 thread, whole process): %.2fx\n", o / h);
+      run_align(ours, "GraspHTK HVite");
     }
   }
   if (keep.empty()) std::system(("rm -rf " + dir).c_str());

@@ -77,8 +77,9 @@ HERestJob herest_job(Args& a) {
 
   if (a.positional().empty()) raise(2319, "HERest: file name of vocabulary list expected");
   if (a.positional().size() < 2) raise(2319, "HERest: data file name expected");
-  job.hmm_list = a.positional()[0];
-  job.files.assign(a.positional().begin() + 1, a.positional().end());
+  job.files = a.take_positional();
+  job.hmm_list = job.files.front();
+  job.files.erase(job.files.begin());
   for (const OptionValue* h : a.all('H')) job.mmf_files.push_back(h->values[0]);
   job.hmm_dir = a.str_or('d', "");
   job.hmm_ext = a.str_or('x', "");

@@ -94,7 +94,6 @@ std::vector<po::option> group_words(const ToolSpec& spec, const std::vector<Word
     out.push_back(opt);
   }
   *first_positional = i;
-  for (; i < words.size(); ++i) out.push_back(po::option("@", {words[i].text}));
   return out;
 }
 
@@ -280,11 +279,10 @@ Args parse_args(const ToolSpec& spec, const std::vector<std::string>& argv) {
   }
   // HTK reads script words as it needs them, after InitShell.
   for (const auto& s : scripts)
-    for (auto& w : read_script_file(s)) words.push_back({w, false});
+    for (auto& w : read_script_file(s)) words.push_back({std::move(w), false});
 
   // The tool's own options through Boost.Program_options.
   po::options_description desc;
-  desc.add_options()("@", po::value<std::vector<std::string>>()->multitoken());
   std::vector<OptionSpec> known = spec.options;
   if (!find_option(spec, 'T') || find_option(spec, 'T') == &kTraceOption) known.push_back(kTraceOption);
   for (const auto& o : known)
@@ -292,19 +290,18 @@ Args parse_args(const ToolSpec& spec, const std::vector<std::string>& argv) {
                        po::value<std::vector<std::string>>()->multitoken()->zero_tokens());
   size_t first_positional = 0;
   std::vector<po::option> grouped = group_words(spec, words, &first_positional);
-  for (size_t i = first_positional; i < words.size(); ++i)
+  // The words after the options (with a long -S list, most of them) are
+  // taken as they are: through Boost each would cost a few hundred bytes.
+  a.positional_.reserve(words.size() - first_positional);
+  for (size_t i = first_positional; i < words.size(); ++i) {
     a.positional_switch_.push_back(kind_of(words[i]) == ArgKind::Switch);
+    a.positional_.push_back(std::move(words[i].text));
+  }
   po::parsed_options parsed(&desc);
   parsed.options = grouped;
   po::variables_map vm;
   po::store(parsed, vm);
-  for (const auto& o : parsed.options) {
-    if (o.string_key == "@") {
-      a.positional_.push_back(o.value[0]);
-    } else {
-      a.options_.push_back({o.string_key[0], o.value});
-    }
-  }
+  for (const auto& o : parsed.options) a.options_.push_back({o.string_key[0], o.value});
   if (a.has('T')) a.trace_ = static_cast<int>(a.integer('T'));
   return a;
 }

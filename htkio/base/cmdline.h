@@ -58,6 +58,13 @@ class Args {
   const ToolSpec& spec() const { return *spec_; }
   const std::vector<OptionValue>& options() const { return options_; }
   const std::vector<std::string>& positional() const { return positional_; }
+  // Moves the positional words out (a tool with a long -S list keeps one
+  // copy of it, not two); positional() is empty afterwards.
+  std::vector<std::string> take_positional() {
+    std::vector<std::string> out;
+    out.swap(positional_);
+    return out;
+  }
   // Whether positional word i looks like an option (HTK: a SWITCHARG after
   // the options, which tools reject where they expect a file name).
   bool positional_is_switch(size_t i) const { return positional_switch_.at(i); }

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "htkio/base/config.h"
+#include "htkio/base/error.h"
+#include "htkio/base/files.h"
 
 namespace ghtk {
 
@@ -142,17 +144,20 @@ bool is_mlf_file(const std::string& path);
 
 // Writes an output MLF as HVite does: "#!MLF!#", then for each entry a
 // quoted name line ("corpus/data/u1_test_001.rec"), the labels, and ".".
-// Nothing appears at path until commit().
+// Entries go straight to a temporary file (memory does not grow with the
+// MLF); nothing appears at path until commit(). A file that cannot be
+// created is reported by commit(), where HTK's tools report it.
 class MlfWriter {
  public:
   explicit MlfWriter(const std::string& path, const LabelOptions& options = {});
+  ~MlfWriter();
   void add(const std::string& entry_name, const Transcription& t);
   void commit();
 
  private:
-  std::string path_;
   LabelOptions options_;
-  std::string text_;
+  std::unique_ptr<AtomicFile> file_;
+  std::optional<HtkError> open_error_;
   bool committed_ = false;
 };
 

@@ -3,7 +3,9 @@
 // subdirectories, then the file itself), and writing output MLFs.
 #include <algorithm>
 #include <atomic>
-#include <unordered_map>
+#include <cstdint>
+#include <fstream>
+#include <string_view>
 
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
@@ -14,20 +16,22 @@ namespace ghtk {
 
 namespace {
 
-enum class EntryType { Immediate, Simple, Full };
+enum class EntryType : uint8_t { Immediate, Simple, Full };
 // Fixed: whole name compared; AnyPath: "*/name" compared with the last path
 // component; General: '*' and '?' matching on the whole name.
-enum class PatType { General, Fixed, AnyPath };
+enum class PatType : uint8_t { General, Fixed, AnyPath };
 
+// An MLF entry, kept small: its name lives in the store's name arena and an
+// immediate entry's labels stay in the MLF file until they are needed (as
+// in HTK), so memory grows by a few dozen bytes per entry, not by the MLF.
 struct Entry {
+  uint32_t name_at = 0, name_len = 0;  // the name as written, in the arena
   EntryType type = EntryType::Immediate;
   PatType pat_type = PatType::General;
-  std::string pattern;  // as compared (AnyPath without its "*/")
-  std::string written;  // as written in the MLF
-  std::string subdir;   // Simple/Full
-  size_t mlf = 0;       // Immediate: which MLF, body offsets and first line
-  size_t begin = 0, end = 0;
-  int first_line = 0;
+  uint32_t mlf = 0;          // Immediate: which MLF, the body's bytes and first line;
+  uint32_t subdir = 0;       // Simple/Full: index into the subdirectories
+  uint64_t begin = 0, end = 0;
+  int32_t first_line = 0;
 };
 
 PatType classify(const std::string& s) {
@@ -104,23 +108,32 @@ bool mask_match(const std::string& mask, const std::string& s, std::string* spea
 }
 
 struct LabelStore::Impl {
-  std::vector<std::string> paths, texts;
+  std::vector<std::string> paths;
+  std::vector<std::string> subdirs;
+  std::string names;  // every entry's name as written, end to end
   std::vector<Entry> entries;
   std::string label_dir;
   std::string label_ext = "lab";
   // HTK checks the entry after the last immediate hit before searching
   // from the top, which decides between duplicate patterns.
   mutable std::atomic<size_t> cursor{SIZE_MAX};
-  std::vector<size_t> general;
-  std::unordered_map<std::string, std::vector<size_t>> fixed, any_path;
+  // General patterns (tried one by one), and the fixed and "*/" entries
+  // sorted by (pattern, entry) for lookup by name.
+  std::vector<uint32_t> general, by_pattern;
+
+  std::string_view written(const Entry& e) const { return {names.data() + e.name_at, e.name_len}; }
+  std::string_view pattern(const Entry& e) const {
+    std::string_view w = written(e);
+    return e.pat_type == PatType::AnyPath ? w.substr(2) : w;
+  }
+  // The key a name is looked up by for an entry of this pattern type.
+  static std::string_view key(PatType t, const std::string& name, const std::string& last) {
+    return t == PatType::AnyPath ? std::string_view(last) : std::string_view(name);
+  }
 
   bool matches(const Entry& e, const std::string& name, const std::string& last) const {
-    switch (e.pat_type) {
-      case PatType::General: return pattern_match(name, e.pattern);
-      case PatType::AnyPath: return e.pattern == last;
-      case PatType::Fixed: return e.pattern == name;
-    }
-    return false;
+    if (e.pat_type == PatType::General) return pattern_match(name, std::string(pattern(e)));
+    return pattern(e) == key(e.pat_type, name, last);
   }
 
   // Subdirectory search: "->" tries subdir/name, "=>" also prefixes more
@@ -132,34 +145,52 @@ struct LabelStore::Impl {
       std::string last = slash == std::string::npos ? path : path.substr(slash + 1);
       tail = tail.empty() ? last : last + "/" + tail;
       path = slash == std::string::npos ? "" : path.substr(0, slash);
-      std::string tryspec = join_path(e.subdir, tail);
+      std::string tryspec = join_path(subdirs[e.subdir], tail);
       if (file_exists(tryspec)) return tryspec;
       if (e.type != EntryType::Full || path.empty()) return "";
     }
   }
 
+  bool pattern_less(uint32_t a, uint32_t b) const {
+    const Entry &x = entries[a], &y = entries[b];
+    if (x.pat_type != y.pat_type) return x.pat_type < y.pat_type;
+    const int c = pattern(x).compare(pattern(y));
+    return c != 0 ? c < 0 : a < b;
+  }
+
+  // The fixed or "*/" entries whose pattern is key.
+  void add_matching(PatType t, std::string_view key, std::vector<size_t>& out) const {
+    auto it = std::lower_bound(by_pattern.begin(), by_pattern.end(), 0u, [&](uint32_t i, uint32_t) {
+      const Entry& e = entries[i];
+      return e.pat_type != t ? e.pat_type < t : pattern(e) < key;
+    });
+    for (; it != by_pattern.end() && entries[*it].pat_type == t && pattern(entries[*it]) == key; ++it)
+      out.push_back(*it);
+  }
+
   // Entries that may match, in file order: fixed and "*/" patterns looked
   // up by name, general patterns all (they are tried one by one anyway).
   std::vector<size_t> candidates(const std::string& name, const std::string& last) const {
-    std::vector<size_t> out = general;
-    auto add = [&](const std::unordered_map<std::string, std::vector<size_t>>& m,
-                   const std::string& key) {
-      auto it = m.find(key);
-      if (it != m.end()) out.insert(out.end(), it->second.begin(), it->second.end());
-    };
-    add(fixed, name);
-    add(any_path, last);
+    std::vector<size_t> out(general.begin(), general.end());
+    add_matching(PatType::Fixed, name, out);
+    add_matching(PatType::AnyPath, last, out);
     std::sort(out.begin(), out.end());
     return out;
   }
 
-  void index(size_t i) {
-    const Entry& e = entries[i];
-    switch (e.pat_type) {
-      case PatType::General: general.push_back(i); break;
-      case PatType::Fixed: fixed[e.pattern].push_back(i); break;
-      case PatType::AnyPath: any_path[e.pattern].push_back(i); break;
-    }
+  void add(Entry e, const std::string& name) {
+    e.name_at = static_cast<uint32_t>(names.size());
+    e.name_len = static_cast<uint32_t>(name.size());
+    names += name;
+    entries.push_back(e);
+  }
+
+  void rebuild_index() {
+    general.clear();
+    by_pattern.clear();
+    for (uint32_t i = 0; i < entries.size(); ++i)
+      (entries[i].pat_type == PatType::General ? general : by_pattern).push_back(i);
+    std::sort(by_pattern.begin(), by_pattern.end(), [&](uint32_t a, uint32_t b) { return pattern_less(a, b); });
   }
 
   // Returns the entry index (immediate) or sets file (subdir or direct).
@@ -191,74 +222,92 @@ struct LabelStore::Impl {
     file = name;
     return file_exists(name);
   }
+
+  // An immediate entry's labels, read from its MLF.
+  std::string body(const Entry& e) const {
+    std::ifstream in(paths[e.mlf], std::ios::binary);
+    std::string text(e.end - e.begin, '\0');
+    if (!in.seekg(static_cast<std::streamoff>(e.begin)) || !in.read(text.data(), static_cast<std::streamsize>(text.size())))
+      raise(6510, "LOpen: Cannot read entry \"" + std::string(written(e)) + "\" of MLF " + paths[e.mlf] +
+                      " (the file has changed since it was loaded)");
+    return text;
+  }
 };
 
 LabelStore::LabelStore() : impl_(std::make_unique<Impl>()) {}
 LabelStore::~LabelStore() = default;
 
 void LabelStore::add_mlf(const std::string& path) {
-  std::string text = read_file(path, 6510, "LoadMasterFile", "cannot open MLF");
-  if (text.empty()) raise(6513, "LoadMasterFile: MLF file " + path + " is empty");
-  size_t mlf = impl_->texts.size();
-  size_t pos = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) raise(6510, "LoadMasterFile: cannot open MLF " + path);
+  if (in.peek() == std::ifstream::traits_type::eof())
+    raise(6513, "LoadMasterFile: MLF file " + path + " is empty");
+  const auto mlf = static_cast<uint32_t>(impl_->paths.size());
+  const size_t first_added = impl_->entries.size(), first_subdir = impl_->subdirs.size();
+  uint64_t pos = 0;
   int line_no = 0;
   bool in_entry = false;
-  std::vector<Entry> added;
   auto where = [&] { return strf("line %d of %s", line_no, path.c_str()); };
-  while (pos < text.size()) {
-    size_t nl = text.find('\n', pos);
-    size_t next = nl == std::string::npos ? text.size() : nl + 1;
-    std::string line = text.substr(pos, next - pos);
-    ++line_no;
-    if (line_no == 1) {
-      if (!header_ok(line)) raise(6551, "LoadMasterFile: MLF file header is missing in " + path);
-    } else if (in_entry) {
-      if (is_dot_line(line)) {
-        // A final "." without a line end ends the table entry, but HTK's
-        // label reader then takes it as a label named ".".
-        added.back().end = next == text.size() && line == "." ? next : pos;
-        in_entry = false;
-      }
-    } else {
-      size_t open, close;
-      if (find_quoted(line, 0, open, close)) {
-        Entry e;
-        e.written = line.substr(open + 1, close - open - 1);
-        size_t gt = close + 2 < line.size() ? line.find('>', close + 2) : std::string::npos;
-        if (gt != std::string::npos && (line[gt - 1] == '-' || line[gt - 1] == '=')) {
-          e.type = line[gt - 1] == '-' ? EntryType::Simple : EntryType::Full;
-          size_t dopen, dclose;
-          if (!find_quoted(line, gt + 1, dopen, dclose))
-            raise(6551, "LoadMasterFile: Missing subdir in MLF (" + where() + ")");
-          e.subdir = line.substr(dopen + 1, dclose - dopen - 1);
-        } else {
-          e.type = EntryType::Immediate;
-          e.mlf = mlf;
-          e.begin = next;
-          e.end = text.size();
-          e.first_line = line_no + 1;
-          in_entry = true;
+  auto undo = [&] {  // a failed MLF leaves the store as it was
+    impl_->names.resize(first_added < impl_->entries.size() ? impl_->entries[first_added].name_at
+                                                            : impl_->names.size());
+    impl_->entries.resize(first_added);
+    impl_->subdirs.resize(first_subdir);
+  };
+  try {
+    for (std::string line; std::getline(in, line);) {
+      const bool last_line = in.eof();  // no line end after it
+      const uint64_t next = pos + line.size() + (last_line ? 0 : 1);
+      ++line_no;
+      if (line_no == 1) {
+        if (!header_ok(line)) raise(6551, "LoadMasterFile: MLF file header is missing in " + path);
+      } else if (in_entry) {
+        if (is_dot_line(line)) {
+          // A final "." without a line end ends the table entry, but HTK's
+          // label reader then takes it as a label named ".".
+          impl_->entries.back().end = last_line && line == "." ? next : pos;
+          in_entry = false;
         }
-        e.pat_type = classify(e.written);
-        e.pattern = e.pat_type == PatType::AnyPath ? e.written.substr(2) : e.written;
-        added.push_back(std::move(e));
-      } else if (!trim(line).empty() && !is_dot_line(line)) {
-        raise(6551, "LoadMasterFile: quoted pattern expected (" + where() + ")");
+      } else {
+        size_t open, close;
+        if (find_quoted(line, 0, open, close)) {
+          Entry e;
+          const std::string name = line.substr(open + 1, close - open - 1);
+          size_t gt = close + 2 < line.size() ? line.find('>', close + 2) : std::string::npos;
+          if (gt != std::string::npos && (line[gt - 1] == '-' || line[gt - 1] == '=')) {
+            e.type = line[gt - 1] == '-' ? EntryType::Simple : EntryType::Full;
+            size_t dopen, dclose;
+            if (!find_quoted(line, gt + 1, dopen, dclose))
+              raise(6551, "LoadMasterFile: Missing subdir in MLF (" + where() + ")");
+            e.subdir = static_cast<uint32_t>(impl_->subdirs.size());
+            impl_->subdirs.push_back(line.substr(dopen + 1, dclose - dopen - 1));
+          } else {
+            e.type = EntryType::Immediate;
+            e.mlf = mlf;
+            e.begin = next;
+            e.first_line = line_no + 1;
+            in_entry = true;
+          }
+          e.pat_type = classify(name);
+          impl_->add(e, name);
+        } else if (!trim(line).empty() && !is_dot_line(line)) {
+          raise(6551, "LoadMasterFile: quoted pattern expected (" + where() + ")");
+        }
       }
+      pos = next;
     }
-    pos = next;
+    // HTK reads a truncated last entry as if it ended there; it is a damaged
+    // file (every MLF HTK writes or ships ends its entries with ".").
+    if (in_entry)
+      raise(6551, strf("LoadMasterFile: entry \"%s\" at line %d of %s has no terminating \".\"",
+                       std::string(impl_->written(impl_->entries.back())).c_str(),
+                       impl_->entries.back().first_line - 1, path.c_str()));
+  } catch (...) {
+    undo();
+    throw;
   }
-  // HTK reads a truncated last entry as if it ended there; it is a damaged
-  // file (every MLF HTK writes or ships ends its entries with ".").
-  if (in_entry)
-    raise(6551, strf("LoadMasterFile: entry \"%s\" at line %d of %s has no terminating \".\"",
-                     added.back().written.c_str(), added.back().first_line - 1, path.c_str()));
   impl_->paths.push_back(path);
-  impl_->texts.push_back(std::move(text));
-  for (Entry& e : added) {
-    impl_->entries.push_back(std::move(e));
-    impl_->index(impl_->entries.size() - 1);
-  }
+  impl_->rebuild_index();
 }
 
 void LabelStore::set_label_dir(const std::string& dir) { impl_->label_dir = dir; }
@@ -266,7 +315,7 @@ void LabelStore::set_label_ext(const std::string& ext) { impl_->label_ext = ext;
 void LabelStore::set_format(const std::string& fmt) {
   options_.source_format = label_format_from_string(fmt);
 }
-size_t LabelStore::num_mlfs() const { return impl_->texts.size(); }
+size_t LabelStore::num_mlfs() const { return impl_->paths.size(); }
 
 std::string LabelStore::label_name_for(const std::string& data_file) const {
   std::string dir = impl_->label_dir.empty() ? dir_of(data_file) : impl_->label_dir;
@@ -298,9 +347,7 @@ Transcription LabelStore::load(const std::string& label_name, LabelFormat format
   bool dot_ends = !impl_->entries.empty();
   if (entry != SIZE_MAX) {
     const Entry& e = impl_->entries[entry];
-    const std::string& text = impl_->texts[e.mlf];
-    return parse_label_text(text.substr(e.begin, e.end - e.begin), impl_->paths[e.mlf], opts,
-                            e.first_line, dot_ends);
+    return parse_label_text(impl_->body(e), impl_->paths[e.mlf], opts, e.first_line, dot_ends);
   }
   return parse_label_text(read_file(file, 6510, "LOpen"), file, opts, 1, dot_ends);
 }
@@ -318,14 +365,14 @@ bool LabelStore::has_label(const std::string& label_name) const {
 std::vector<std::string> LabelStore::entry_patterns(size_t mlf_index) const {
   std::vector<std::string> out;
   for (const Entry& e : impl_->entries)
-    if (e.type == EntryType::Immediate && e.mlf == mlf_index) out.push_back(e.pattern);
+    if (e.type == EntryType::Immediate && e.mlf == mlf_index) out.emplace_back(impl_->pattern(e));
   return out;
 }
 
 std::vector<std::string> LabelStore::entry_names(size_t mlf_index) const {
   std::vector<std::string> out;
   for (const Entry& e : impl_->entries)
-    if (e.type == EntryType::Immediate && e.mlf == mlf_index) out.push_back(e.written);
+    if (e.type == EntryType::Immediate && e.mlf == mlf_index) out.emplace_back(impl_->written(e));
   return out;
 }
 
@@ -338,21 +385,30 @@ bool is_mlf_file(const std::string& path) {
   return ok;
 }
 
-MlfWriter::MlfWriter(const std::string& path, const LabelOptions& options)
-    : path_(path), options_(options), text_("#!MLF!#\n") {}
+MlfWriter::MlfWriter(const std::string& path, const LabelOptions& options) : options_(options) {
+  try {
+    file_ = std::make_unique<AtomicFile>(path, 6511, "SaveToMasterfile: Unable to create MLF file");
+    file_->write("#!MLF!#\n");
+  } catch (const HtkError& e) {
+    open_error_ = e;
+    file_.reset();
+  }
+}
+
+MlfWriter::~MlfWriter() = default;
 
 void MlfWriter::add(const std::string& entry_name, const Transcription& t) {
   if (options_.target_format != LabelFormat::HTK)
     raise(6572, std::string("LSave: cant save to MLF in ") +
                     (options_.target_format == LabelFormat::ESPS ? "ESPS" : "TIMIT") + " format");
-  text_ += "\"" + entry_name + "\"\n";
-  text_ += format_label_text(t, options_);
-  text_ += ".\n";
+  if (!file_) return;
+  file_->write("\"" + entry_name + "\"\n" + format_label_text(t, options_) + ".\n");
 }
 
 void MlfWriter::commit() {
   if (committed_) return;
-  write_file_atomic(path_, text_, 6511, "SaveToMasterfile: Unable to create MLF file");
+  if (open_error_) throw *open_error_;
+  file_->commit();
   committed_ = true;
 }
 

@@ -174,6 +174,31 @@ TEST(Mlf, ErrorsNameFileAndLine) {
       << e.what();
 }
 
+TEST(Mlf, EntriesAreReadFromTheFileWhenNeeded) {
+  // As HTK, only the pattern table is kept: a label is read when loaded.
+  TempDir d;
+  spit(d / "a.mlf", "#!MLF!#\n\"*/a.lab\"\n0 1 a\n.\n\"*/b.lab\"\n0 1 b\n.\n");
+  LabelStore store;
+  store.add_mlf(d / "a.mlf");
+  EXPECT_EQ(first_name(store.load("b.lab")), "b");
+  spit(d / "a.mlf", "#!MLF!#\n");  // cut short after loading
+  HtkError e = expect_htk_error([&] { store.load("b.lab"); });
+  EXPECT_EQ(e.code(), 6510);
+  EXPECT_NE(std::string(e.what()).find("entry \"*/b.lab\" of MLF " + d / "a.mlf"), std::string::npos) << e.what();
+}
+
+TEST(Mlf, FailedMlfLeavesTheStoreAsItWas) {
+  TempDir d;
+  spit(d / "good.mlf", "#!MLF!#\n\"*/a.lab\"\n0 1 a\n.\n");
+  spit(d / "cut.mlf", "#!MLF!#\n\"*/b.lab\" -> sub\n\"*/a.lab\"\n0 1 x\n");
+  LabelStore store;
+  store.add_mlf(d / "good.mlf");
+  EXPECT_EQ(expect_htk_error([&] { store.add_mlf(d / "cut.mlf"); }).code(), 6551);
+  EXPECT_EQ(store.num_mlfs(), 1u);
+  EXPECT_EQ(first_name(store.load("a.lab")), "a");
+  EXPECT_FALSE(store.has_label("b.lab"));
+}
+
 TEST(Mlf, IsMlfFile) {
   TempDir d;
   spit(d / "a.mlf", "  #!MLF!#  \n");
@@ -193,7 +218,16 @@ TEST(Mlf, WriterOutputAppearsOnlyOnCommit) {
   EXPECT_EQ(slurp(d / "o.mlf"),
             "#!MLF!#\n\"corpus/data/u1_test_001.rec\"\n0 100 a -1.500000\n100 200 b -2.000000\n.\n");
   MlfWriter bad(d / "no/such/dir/o.mlf");
+  bad.add("x.rec", t);  // the failure to create it is reported on commit
   EXPECT_EQ(expect_htk_error([&] { bad.commit(); }).code(), 6511);
+  {
+    MlfWriter dropped(d / "p.mlf");
+    dropped.add("x.rec", t);
+  }
+  // Dropped without commit: neither the file nor its temporary is left.
+  std::vector<std::string> left;
+  for (const auto& f : std::filesystem::directory_iterator(d.path())) left.push_back(f.path().filename());
+  EXPECT_EQ(left, std::vector<std::string>{"o.mlf"});
 }
 
 TEST(Mlf, LabelFileWriter) {
