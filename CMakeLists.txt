@@ -66,7 +66,9 @@ ghtk_room(coding htkio/coding ghtk_base)
 # multiply-adds; -O3 vectorises the loops whose iterations are independent
 # (and square roots, once they need not set errno).
 target_compile_options(ghtk_coding PRIVATE -ffp-contract=off -fno-math-errno -O3)
-ghtk_room(parm htkio/parm ghtk_wave ghtk_coding ghtk_base Eigen3::Eigen)
+# VQ codebooks (HVQ): the tables a _V target quantises with.
+ghtk_room(vq htkio/vq ghtk_base)
+ghtk_room(parm htkio/parm ghtk_vq ghtk_wave ghtk_coding ghtk_base Eigen3::Eigen)
 ghtk_room(labels htkio/labels ghtk_base)
 ghtk_room(slf htkio/slf ghtk_base)
 ghtk_room(dict htkio/dict ghtk_slf ghtk_base)

@@ -4,6 +4,7 @@
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/parm_vq.h"
 #include "htkio/wave/waveform.h"
 #include "tools/hlist.h"
 
@@ -45,7 +46,10 @@ int main(int argc, char** argv) {
       "\n Extended names \"logical=physical[s,e]\" list frames s..e of physical.\n"
       " SOURCEFORMAT = CSV lists a CSV capture (see HCopy's usage).\n";
   return run_tool(argc, argv, spec, [](Args& a, Reporter& rep) {
+    // HParm attaches the codebook of a _V target when it starts.
+    const VqCodebook codebook = load_tool_codebook(a.config(), 1100, "HList");
     ListOptions opt;
+    opt.codebook = &codebook;
     opt.format = to_upper(a.config().string_or("HLIST", "SOURCEFORMAT", ""));
     // In command-line order: -e is checked against the -s seen before it.
     for (const auto& o : a.options()) {

@@ -5,6 +5,7 @@
 #include "htkio/base/progress.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/extname.h"
+#include "htkio/parm/parm_vq.h"
 #include "htkio/parm/waveform_source.h"
 
 namespace ghtk {
@@ -93,6 +94,9 @@ Observations chop_observations(const Observations& obs, double& start, double& e
 Copier::Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep)
     : opt_(opt), cfg_(cfg), rep_(rep) {
   if (!opt_.source_format.empty()) cfg_.set("HPARM", "SOURCEFORMAT", opt_.source_format);
+  codebook_ = load_tool_codebook(cfg_, 1000, "HCopy");
+  save_as_vq_ = cfg_.bool_or("HCOPY", "SAVEASVQ", false);
+  num_streams_ = int(cfg_.int_or("HCOPY", "NSTREAMS", 1));
   if (auto s = cfg_.get_string("HCOPY", "TARGETKIND")) {
     tgt_kind_ = kind_from_string(*s);
     if (has(tgt_kind_, HASNULLE))
@@ -271,10 +275,31 @@ HtkError& Copier::save_error(HtkError& e, const CopyGroup& g) const {
                            g.target.c_str()));
 }
 
+// HCopy passes every frame through an observation of NSTREAMS streams:
+// HParm quantises a _V target's (so a codebook that does not fit fails even
+// when only the vectors are saved), SAVEASVQ keeps the symbols alone, and
+// otherwise the vectors are saved in stream order (energies last when they
+// form a stream of their own).
+void Copier::observe(CopyGroup& g) const {
+  const StreamLayout L = stream_widths(g.out.kind, g.out.dim(), num_streams_);
+  const bool vq = has(g.out.kind, HASVQ);
+  if (save_as_vq_ && !vq && base_kind(g.out.kind) != DISCRETE)
+    raise(6373, "MakeObservation: No way to force discrete observation");
+  if (vq) {
+    Observations symbols = quantise_table(g.out, L, codebook_);
+    if (save_as_vq_) {
+      g.out = std::move(symbols);
+      return;
+    }
+  }
+  to_stream_order(g.out.data, g.out.kind, L.widths);
+}
+
 void Copier::make(CopyGroup& g) const {
   Reporter rep(rep_.tool(), &g.log, rep_.trace());
   double offset = 0.0;
   for (size_t i = 0; i < g.sources.size(); ++i) open_source(g, i, offset, rep);
+  if (base_kind(g.out.kind) != WAVEFORM) observe(g);
   try {
     g.bytes = parm_file_bytes(g.target, g.out, cfg_);
   } catch (HtkError& e) {

@@ -11,6 +11,7 @@
 #include "htkio/base/report.h"
 #include "htkio/labels/label.h"
 #include "htkio/parm/parm.h"
+#include "htkio/vq/vq_codebook.h"
 
 namespace ghtk {
 
@@ -70,6 +71,7 @@ class Copier {
                      double& end, Reporter& rep) const;
   void open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) const;
   void load_labels(CopyGroup& g) const;
+  void observe(CopyGroup& g) const;
   void make(CopyGroup& g) const;
   HtkError& save_error(HtkError& e, const CopyGroup& g) const;
   void save(CopyGroup& g);
@@ -81,6 +83,9 @@ class Copier {
   std::unique_ptr<LabelStore> store_;
   std::unique_ptr<MlfWriter> mlf_;
   LabelOptions label_opts_;
+  VqCodebook codebook_;       // VQTABLE, for a _V target
+  bool save_as_vq_ = false;   // SAVEASVQ: write the symbols as DISCRETE
+  int num_streams_ = 1;       // NSTREAMS: the streams of its observations
 };
 
 }  // namespace ghtk

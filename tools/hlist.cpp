@@ -114,23 +114,33 @@ class Lister {
     const StreamLayout layout = stream_widths(tgt, vec_size, opt_.streams);
     if (opt_.force_discrete && base_kind(tgt) != DISCRETE && !has(tgt, HASVQ))
       raise(6373, "MakeObservation: No way to force discrete observation");
+    // -d shows a _V observation as its symbols only.
+    StreamLayout shown = layout;
+    if (opt_.force_discrete) shown.discrete = true;
     if (opt_.structure) {
       bar("Observation Structure");
-      out_.print(explain_observation(layout, opt_.items));
+      out_.print(explain_observation(shown, opt_.items));
     }
     if (!(opt_.print_data || opt_.start > -1 || opt_.end > -1)) return;
     data_bar(opt_.start, opt_.end);
     std::vector<std::vector<float>> v;
+    std::vector<int> vq;
+    const bool quantise = has(tgt, HASVQ) && base_kind(tgt) != DISCRETE;
     const long first = opt_.start < 0 ? 0 : opt_.start;
     const long last = opt_.end < 0 ? n - 1 : std::min(opt_.end, n - 1);
     for (long i = first; i <= last; ++i) {
       extract_observation(table.data.row(i).data(), layout, v);
+      if (quantise) {
+        vq.resize(v.size());
+        for (size_t s = 0; s < v.size(); ++s)
+          vq[s] = vq_index(*opt_.codebook, int(s), v[s].data(), int(v[s].size()));
+      }
       if (opt_.raw) {
         std::string line;
         for (float x : v[0]) line += strf("%e ", x);
         out_.print(line + "\n");
       } else {
-        out_.print(print_observation(i, layout, v, opt_.items));
+        out_.print(print_observation(i, shown, v, opt_.items, vq));
       }
     }
   }

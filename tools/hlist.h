@@ -5,6 +5,7 @@
 
 #include "htkio/base/config.h"
 #include "htkio/base/report.h"
+#include "htkio/vq/vq_codebook.h"
 
 namespace ghtk {
 
@@ -20,6 +21,7 @@ struct ListOptions {
   int streams = 1;              // -n
   int items = 10;               // -i
   std::string format;           // -F / SOURCEFORMAT ("" = HTK)
+  const VqCodebook* codebook = nullptr;  // VQTABLE, for a _V target
 };
 
 // Lists one file (an extended name is allowed) and the closing "END" bar.

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hmmdefs/model/hmmset.h"
-#include "hmmdefs/train/linear_cluster.h"
+#include "hmmdefs/train/vector_cluster.h"
 #include "hmmdefs/train/segment_store.h"
 #include "hmmdefs/train/segment_training.h"
 #include "htkio/base/report.h"

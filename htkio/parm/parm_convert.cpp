@@ -88,15 +88,12 @@ Observations convert_table(const Observations& src, ParmKind tgt, const Config& 
   if (!valid_conversion(cur, tgt))
     raise(6322, strf("FillTabFromParm: cannot convert %s to %s in File %s",
                      kind_to_string(cur).c_str(), kind_to_string(tgt).c_str(), name.c_str()));
-  if (has(tgt, HASVQ) && !has(cur, HASVQ))
-    raise(6322, strf("FillTabFromParm: cannot convert %s to %s in File %s: VQ tables are not "
-                     "supported",
-                     kind_to_string(cur).c_str(), kind_to_string(tgt).c_str(), name.c_str()));
   Observations out;
   out.kind = tgt;
   out.sample_period = src.sample_period;
-  // Same kind (ignoring _N): the frames are used as stored.
-  if ((cur & ~HASNULLE) == (tgt & ~HASNULLE)) {
+  // Same kind (ignoring _N, and _V, which only attaches a codebook): the
+  // frames are used as stored.
+  if ((cur & ~(HASNULLE | HASVQ)) == (tgt & ~(HASNULLE | HASVQ))) {
     out.data = src.data;
     return out;
   }

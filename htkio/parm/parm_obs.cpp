@@ -264,7 +264,8 @@ std::string explain_observation(const StreamLayout& L, int items) {
 }
 
 std::string print_observation(long index, const StreamLayout& L,
-                              const std::vector<std::vector<float>>& v, int items) {
+                              const std::vector<std::vector<float>>& v, int items,
+                              const std::vector<int>& vq) {
   const int ns = static_cast<int>(L.widths.size());
   std::string out;
   bool idd = false;
@@ -272,7 +273,8 @@ std::string print_observation(long index, const StreamLayout& L,
     std::string b = index >= 0 ? strf("%ld:", index) : std::string();
     pad(b);
     out += b;
-    for (int s = 0; s < ns; ++s) out += strf(" VQ[%d]=%d ", s + 1, int(v[s][0]));
+    for (int s = 0; s < ns; ++s)
+      out += strf(" VQ[%d]=%d ", s + 1, vq.empty() ? int(v[s][0]) : vq[s]);
     out += '\n';
     idd = true;
   }

@@ -41,8 +41,10 @@ void extract_observation(const float* row, const StreamLayout& L,
 // HList -o: the names of the components, items_per_line per line.
 std::string explain_observation(const StreamLayout& L, int items_per_line);
 // One observation as HList prints it ("%8.3f" values, "N:" or "N.s:"
-// prefixes padded to 6). For DISCRETE, vq holds the indices.
+// prefixes padded to 6). The VQ symbols of a DISCRETE or _V observation
+// are vq, or when vq is empty each stream's first value (a DISCRETE row).
 std::string print_observation(long index, const StreamLayout& L,
-                              const std::vector<std::vector<float>>& v, int items_per_line);
+                              const std::vector<std::vector<float>>& v, int items_per_line,
+                              const std::vector<int>& vq = {});
 
 }  // namespace ghtk

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "hmmdefs/train/linear_cluster.h"
+#include "hmmdefs/train/vector_cluster.h"
 #include "tests/tools/segment_trainer_support.h"
 
 using namespace ghtk;
