@@ -1,6 +1,7 @@
 #include "tools/hquant.h"
 
 #include "htkio/base/error.h"
+#include "htkio/base/show_matrix.h"
 #include "htkio/base/strings.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
@@ -10,7 +11,8 @@
 namespace ghtk {
 namespace {
 
-constexpr int kTraceTop = 01, kTraceLoad = 04, kTraceSegs = 010;
+constexpr int kTraceTop = 01, kTraceMean = 02, kTraceLoad = 04, kTraceSegs = 010,
+              kTraceClusters = 020, kTraceTable = 040;
 
 // A file's table as HParm's buffer holds it, in the configured target kind.
 Observations load_table(const std::string& file, const Config& cfg, const char* where) {
@@ -149,6 +151,31 @@ class VectorPool {
   std::vector<std::vector<float>> v_;
 };
 
+// HQuant's -T 2 dump of a stream's global statistics.
+std::string show_global(int s, const GlobalStats& g, VqMetric metric) {
+  const int w = int(g.mean.size());
+  std::string out = strf("Stream %d", s) + show_vector(" global mean:\n", g.mean.data(), w, 20);
+  if (metric == VqMetric::InvDiag) out += show_vector("Global variance", g.cov.data(), w, 20);
+  if (metric == VqMetric::Full) out += show_trimat("Global covariance", g.cov.data(), w, 20, 20);
+  if (metric == VqMetric::Euclid) out += "Using Euclidean distance\n";
+  return out;
+}
+
+// HTrain's ShowClusterSet (-T 020).
+std::string show_clusters(const std::vector<Cluster>& cl, bool tree, VqMetric metric) {
+  std::string out = strf("%s Cluster Set: %zu nodes\n", tree ? "Tree" : "Flat", cl.size());
+  for (size_t i = 0; i < cl.size(); ++i) {
+    const Cluster& c = cl[i];
+    const int w = int(c.mean.size());
+    out += strf("%zu. size=%d", i + 1, c.size);
+    if (!tree) out += strf(" cost=%.3f", double(c.ave_cost));
+    out += "\n" + show_vector("  mean", c.mean.data(), w, 20);
+    if (metric == VqMetric::InvDiag) out += show_vector("  invdiagC", c.var.data(), w, 20);
+    if (metric == VqMetric::Full) out += show_trimat("  fullC", c.inv.data(), w, 20, 20);
+  }
+  return out;
+}
+
 }  // namespace
 
 void run_hquant(const HQuantJob& job, Reporter& rep) {
@@ -167,7 +194,11 @@ void run_hquant(const HQuantJob& job, Reporter& rep) {
                  job.spec.tree == VqTree::Linear ? "Flat" : "Tree", s + 1, w);
     const std::vector<const float*> items = pool.items(int(s));
     const GlobalStats g = global_stats(items, w, job.spec.metric);
-    cb.streams.push_back(build_codebook_stream(items, w, job.sizes[s + 1], job.spec, g));
+    if (rep.tracing(kTraceMean)) rep.print(show_global(int(s) + 1, g, job.spec.metric));
+    const std::vector<Cluster> cl = cluster_stream(items, w, job.sizes[s + 1], job.spec, g);
+    if (rep.tracing(kTraceClusters))
+      rep.print(show_clusters(cl, job.spec.tree == VqTree::Binary, job.spec.metric));
+    cb.streams.push_back(codebook_stream(cl, w, job.spec, g));
   }
   write_vq_codebook(job.vq_file, cb);
   if (rep.tracing(kTraceTop)) {
@@ -175,6 +206,7 @@ void run_hquant(const HQuantJob& job, Reporter& rep) {
     for (const VqStream& s : cb.streams) line += strf("[%zu] ", s.nodes.size());
     rep.print(line + "entries -> " + job.vq_file + "\n");
   }
+  if (rep.tracing(kTraceTable)) rep.print(describe_vq_codebook(cb, job.vq_file));
 }
 
 }  // namespace ghtk

@@ -81,24 +81,29 @@ GlobalStats global_stats(const std::vector<const float*>& items, int w, VqMetric
   return g;
 }
 
-VqStream build_codebook_stream(const std::vector<const float*>& items, int width, int size,
-                               const CodebookSpec& spec, const GlobalStats& g) {
+std::vector<Cluster> cluster_stream(const std::vector<const float*>& items, int width, int size,
+                                    const CodebookSpec& spec, const GlobalStats& g) {
   const ClusterSetup setup = cluster_setup(spec, g);
+  return spec.tree == VqTree::Linear ? flat_cluster(items, width, size, setup)
+                                     : tree_cluster(items, width, size, setup);
+}
+
+VqStream codebook_stream(const std::vector<Cluster>& cl, int width, const CodebookSpec& spec,
+                         const GlobalStats& g) {
   VqStream st;
   st.width = width;
+  const int n = int(cl.size());
   if (spec.tree == VqTree::Linear) {
-    // HQuant lists the clusters last first: entry k is cluster size - k.
-    const std::vector<Cluster> cl = flat_cluster(items, width, size, setup);
-    for (int k = 0; k < size; ++k) {
-      st.nodes.push_back(make_node(cl[size - 1 - k], size - k, spec, g));
-      st.nodes.back().right = k + 1 < size ? k + 1 : -1;
+    // HQuant lists the clusters last first: entry k is cluster n - k.
+    for (int k = 0; k < n; ++k) {
+      st.nodes.push_back(make_node(cl[n - 1 - k], n - k, spec, g));
+      st.nodes.back().right = k + 1 < n ? k + 1 : -1;
     }
     return st;
   }
   // Heap order: node h (0-based) has daughters 2h+1 and 2h+2; the last
-  // `size` nodes are the leaves, symbols 1..size.
-  const std::vector<Cluster> cl = tree_cluster(items, width, size, setup);
-  const int n = int(cl.size()), inner = n / 2;
+  // (n+1)/2 nodes are the leaves, symbols 1, 2, ...
+  const int inner = n / 2;
   for (int h = 0; h < n; ++h) {
     st.nodes.push_back(make_node(cl[h], h >= inner ? h - inner + 1 : 0, spec, g));
     if (h < inner) {

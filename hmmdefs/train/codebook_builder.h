@@ -26,9 +26,13 @@ struct GlobalStats {
 };
 GlobalStats global_stats(const std::vector<const float*>& items, int width, VqMetric metric);
 
-// One stream of `size` entries (a power of 2 for a tree). The clustering's
+// The clusters of one stream of `size` entries: flat, or the 2 size - 1
+// of the tree (size a power of 2) in heap order. The clustering's
 // HtkErrors (7120, 7172, 5220) pass through.
-VqStream build_codebook_stream(const std::vector<const float*>& items, int width, int size,
-                               const CodebookSpec& spec, const GlobalStats& global);
+std::vector<Cluster> cluster_stream(const std::vector<const float*>& items, int width, int size,
+                                    const CodebookSpec& spec, const GlobalStats& global);
+// The codebook stream of those clusters.
+VqStream codebook_stream(const std::vector<Cluster>& clusters, int width,
+                         const CodebookSpec& spec, const GlobalStats& global);
 
 }  // namespace ghtk

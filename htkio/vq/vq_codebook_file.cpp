@@ -6,6 +6,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
+#include "htkio/base/show_matrix.h"
 #include "htkio/base/strings.h"
 #include "htkio/base/text_source.h"
 
@@ -144,17 +145,26 @@ void write_floats(std::string& out, const float* v, int n) {
   for (int i = 0; i < n; ++i) out += strf(" %e", double(v[i]));
 }
 
-// The nodes depth first (StoreVQTab's order and MarkTree's numbering).
-std::vector<int> depth_first(const std::vector<VqNode>& nodes) {
-  std::vector<int> order, todo{0};
+// The nodes depth first (StoreVQTab's order) and the ids MarkTree gives
+// them in that order (1, 2, ...; 0 for no node).
+struct Numbering {
+  std::vector<int> order, id;
+  int of(int node) const { return node >= 0 ? id[node] : 0; }
+};
+
+Numbering number_nodes(const std::vector<VqNode>& nodes) {
+  Numbering n;
+  n.id.assign(nodes.size(), 0);
+  std::vector<int> todo{0};
   while (!todo.empty()) {
     const int i = todo.back();
     todo.pop_back();
-    order.push_back(i);
+    n.order.push_back(i);
+    n.id[i] = int(n.order.size());
     if (nodes[i].right >= 0) todo.push_back(nodes[i].right);
     if (nodes[i].left >= 0) todo.push_back(nodes[i].left);
   }
-  return order;
+  return n;
 }
 
 void write_cov(std::string& out, const VqNode& n, VqMetric metric) {
@@ -173,13 +183,10 @@ void write_cov(std::string& out, const VqNode& n, VqMetric metric) {
 void write_stream(std::string& out, const VqCodebook& cb, int s) {
   const std::vector<VqNode>& nodes = cb.streams[s].nodes;
   if (nodes.empty()) return;
-  const std::vector<int> order = depth_first(nodes);
-  std::vector<int> id(nodes.size(), 0);
-  for (size_t k = 0; k < order.size(); ++k) id[order[k]] = int(k) + 1;
-  for (int i : order) {
+  const Numbering num = number_nodes(nodes);
+  for (int i : num.order) {
     const VqNode& n = nodes[i];
-    out += strf("%d %d %d %d %d\n", s + 1, n.vqidx, id[i], n.left >= 0 ? id[n.left] : 0,
-                n.right >= 0 ? id[n.right] : 0);
+    out += strf("%d %d %d %d %d\n", s + 1, n.vqidx, num.of(i), num.of(n.left), num.of(n.right));
     write_floats(out, n.mean.data(), int(n.mean.size()));
     out += '\n';
     write_cov(out, n, cb.metric);
@@ -223,6 +230,30 @@ std::string format_vq_codebook(const VqCodebook& cb) {
   for (const VqStream& s : cb.streams) out += strf("%d ", s.width);
   out += '\n';
   for (size_t s = 0; s < cb.streams.size(); ++s) write_stream(out, cb, int(s));
+  return out;
+}
+
+std::string describe_vq_codebook(const VqCodebook& cb, const std::string& name) {
+  static const char* metric[] = {"", "Inv Diag ", "Inv Full ", "", "", "Euclidean "};
+  std::string out = "VQTable " + name + ": " +
+                    (cb.tree == VqTree::Linear ? "LinTree " : "BinTree ") + metric[int(cb.metric)];
+  out += strf(" magic=%d nodes=%d\n", cb.magic, cb.num_nodes());
+  for (size_t s = 0; s < cb.streams.size(); ++s) {
+    out += strf("Stream %zu\n", s + 1);
+    const std::vector<VqNode>& nodes = cb.streams[s].nodes;
+    if (nodes.empty()) continue;
+    const Numbering num = number_nodes(nodes);
+    for (int i : num.order) {
+      const VqNode& n = nodes[i];
+      const int w = int(n.mean.size());
+      out += strf("vqidx=%d ids=[%d %d %d]\n", n.vqidx, num.of(i), num.of(n.left),
+                  num.of(n.right));
+      out += show_vector("Mean", n.mean.data(), w, 10);
+      if (cb.metric == VqMetric::InvDiag) out += show_vector("IVar", n.cov.data(), w, 10);
+      if (cb.metric == VqMetric::Full) out += show_trimat("ICov", n.cov.data(), w, 10, 10);
+      out += "\n";
+    }
+  }
   return out;
 }
 

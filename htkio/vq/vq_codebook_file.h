@@ -23,6 +23,8 @@ VqCodebook read_vq_codebook(const std::string& path, int magic);
 
 // The exact text StoreVQTab writes.
 std::string format_vq_codebook(const VqCodebook& cb);
+// HVQ's PrintVQTab listing of the table as stored in `name`.
+std::string describe_vq_codebook(const VqCodebook& cb, const std::string& name);
 // Written atomically; 6111 "StoreVQTab: cannot create file" on failure.
 void write_vq_codebook(const std::string& path, const VqCodebook& cb);
 

@@ -23,3 +23,14 @@ TEST(HQuant, TreeCodebookHasTwoNMinusOneNodes) {
   EXPECT_EQ(r.out, "Tree-clustering data for stream 1 (width 26)\n[7] entries -> t.cb\n");
   EXPECT_EQ(slurp(d / "t.cb").substr(0, 16), "326 1 5 7 1 26 \n");
 }
+
+// HTK's 6111; the reason the system gives is added (GraspHTK's file writer).
+TEST(HQuant, UnwritableTableFailsWith6111) {
+  TempDir d;
+  copy_inputs("hquant", d);
+  const RunResult r = run("HQuant -C config -n 1 4 nodir/x.cb tr1.mfc", d.path());
+  EXPECT_EQ(r.status, 6111 % 256);
+  EXPECT_NE(r.err.find("ERROR [+6111]  StoreVQTab: cannot create file nodir/x.cb"),
+            std::string::npos)
+      << r.err;
+}
