@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "htkio/base/choleski.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 
@@ -41,35 +42,11 @@ float mix_logp(const MixPdf& mp, const float* x) {
   return mp.ckind == CovKind::Full ? full_logp(mp, x) : diag_logp(mp, x);
 }
 
-namespace {
-
-// Lower-triangular Choleski factor of c in double; false if c is not
-// positive definite.
-bool choleski(const TriMat& c, std::vector<double>& L) {
-  const int n = c.n;
-  L.assign(size_t(n) * n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j <= i; ++j) {
-      double sum = c.at(i, j);
-      for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
-      if (i == j && sum <= 0.0) return false;
-      if (i == j) {
-        sum = std::sqrt(sum);
-      } else {
-        if (L[j * n + j] == 0.0) return false;
-        sum /= L[j * n + j];
-      }
-      L[i * n + j] = sum;
-    }
-  return true;
-}
-
-}  // namespace
-
 float cov_invert(TriMat& c) {
   const int n = c.n;
   std::vector<double> L, x(n), y(n);
-  if (!choleski(c, L)) raise(5220, strf("CovInvert: [%f ...] not invertible", double(c.at(0, 0))));
+  if (!choleski(c.v.data(), c.n, L))
+    raise(5220, strf("CovInvert: [%f ...] not invertible", double(c.at(0, 0))));
   float ldet = 0.0f;
   for (int col = 0; col < n; ++col) {
     // Solve L y = e_col, then L' x = y.
@@ -94,10 +71,9 @@ float cov_invert(TriMat& c) {
 
 float cov_det(const TriMat& c) {
   std::vector<double> L;
-  if (!choleski(c, L)) raise(5220, strf("CovDet: [%f ...] not invertible", double(c.at(0, 0))));
-  float ldet = 0.0f;
-  for (int j = 0; j < c.n; ++j) ldet = float(ldet + std::log(L[j * c.n + j]));
-  return float(2.0 * ldet);
+  if (!choleski(c.v.data(), c.n, L))
+    raise(5220, strf("CovDet: [%f ...] not invertible", double(c.at(0, 0))));
+  return choleski_log_det(L, c.n);
 }
 
 void fix_full_gconst(MixPdf& mp, float ldet) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "htkio/base/choleski.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
 
@@ -10,21 +11,11 @@ namespace {
 
 constexpr double kTwoPi = 6.28318530717959;  // HTK's TPI
 
-// log det of the packed symmetric matrix c by Choleski in double, the
-// diagonal's logs summed in float (HTK's CovDet).
+// HTK's CovDet of the packed symmetric matrix c.
 float packed_log_det(const std::vector<float>& c, int n) {
-  std::vector<double> L(size_t(n) * n, 0.0);
-  float ldet = 0.0f;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j <= i; ++j) {
-      double sum = c[size_t(i) * (i + 1) / 2 + j];
-      for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
-      const bool bad = i == j ? sum <= 0.0 : L[j * n + j] == 0.0;
-      if (bad) raise(5220, strf("CovDet: [%f ...] not invertible", double(c[0])));
-      L[i * n + j] = i == j ? std::sqrt(sum) : sum / L[j * n + j];
-    }
-  for (int j = 0; j < n; ++j) ldet = float(ldet + std::log(L[j * n + j]));
-  return float(2.0 * ldet);
+  std::vector<double> L;
+  if (!choleski(c.data(), n, L)) raise(5220, strf("CovDet: [%f ...] not invertible", double(c[0])));
+  return choleski_log_det(L, n);
 }
 
 float full_score(const VqNode& n, const float* v, int size) {
