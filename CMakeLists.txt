@@ -75,6 +75,9 @@ ghtk_room(model hmmdefs/model ghtk_parm ghtk_labels ghtk_base)
 ghtk_room(mmf hmmdefs/mmf ghtk_model ghtk_base)
 ghtk_room(train hmmdefs/train ghtk_model ghtk_parm ghtk_labels ghtk_base)
 ghtk_room(edit hmmdefs/edit ghtk_mmf ghtk_model ghtk_parm ghtk_base)
+# adaptation: base classes, regression trees, transforms (HERest -u a, HVite -k).
+ghtk_room(adapt hmmdefs/adapt ghtk_mmf ghtk_train ghtk_model ghtk_base Eigen3::Eigen)
+target_compile_options(ghtk_adapt PRIVATE -ffp-contract=off)
 # lattice: word networks, their expansion to models, the decoder.
 ghtk_room(wordnet lattice/wordnet ghtk_dict ghtk_slf ghtk_base)
 ghtk_room(network lattice/network ghtk_dict ghtk_slf ghtk_base)
@@ -85,7 +88,7 @@ ghtk_room(editing transcription/editing ghtk_labels ghtk_dict ghtk_base)
 # transcription: label statistics and bigrams (HLStats).
 ghtk_room(statistics transcription/statistics ghtk_labels ghtk_base)
 # tools: each tool's driver (the loop over files, outputs, threads).
-ghtk_room(tools tools ghtk_decoder ghtk_network ghtk_wordnet ghtk_train ghtk_edit ghtk_mmf
+ghtk_room(tools tools ghtk_decoder ghtk_network ghtk_wordnet ghtk_adapt ghtk_train ghtk_edit ghtk_mmf
           ghtk_scoring ghtk_editing ghtk_statistics ghtk_parm ghtk_wave ghtk_coding ghtk_labels ghtk_dict
           ghtk_slf ghtk_base)
 # The paper's own pieces: glove simulator, segmentation metrics, report.

@@ -5,6 +5,7 @@
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/cmdline.h"
 #include "htkio/base/error.h"
+#include "htkio/base/strings.h"
 #include "tools/herest.h"
 
 using namespace ghtk;
@@ -30,6 +31,9 @@ ToolSpec herest_spec() {
            {'w', "f", "f", "set mix weight floor to f*MINMIX", "0.0"},
            {'x', "s", "s", "extension for hmm files", "none"},
            {'z', "s", "s", "Save all xforms to TMF file s", "TMF"},
+           {'J', "s|s", "dir [ext]", "Set input transform (and base class) dir [ext]", "none"},
+           {'K', "s|s", "dir [ext]", "Set output transform dir [ext]", "none"},
+           {'E', "s|s", "dir [ext]", "Set parent transform dir [ext] (not supported)", "none"},
            standard_option('B'), standard_option('F'), standard_option('G'), standard_option('H'),
            standard_option('I'), standard_option('L'), standard_option('M'), standard_option('T'),
            standard_option('X'), thread_option()},
@@ -42,6 +46,31 @@ ToolSpec herest_spec() {
           " HTRAIN: BINARYACCFORMAT as HTK); -p 0 reads both kinds.\n"
           " -r reads the data files in pairs: the first of each through the config channel\n"
           " HPARM1 (alignment), the second through HPARM2 (the statistics).\n"};
+}
+
+// -J -K -E -h -z -a: the transforms of -u a (HTK's XFInfo). Parent
+// transforms (-E) are not supported.
+void adapt_options(Args& a, AdaptJob& j) {
+  for (const OptionValue* o : a.all('J')) {
+    j.xform_dirs.push_back(o->values[0]);
+    if (o->values.size() < 2) continue;
+    if (j.in_ext) raise(2319, "HERest: only one input transform extension may be specified");
+    j.in_ext = o->values[1];
+  }
+  if (const OptionValue* k = a.last('K')) {
+    j.out_dir = k->values[0];
+    if (k->values.size() > 1) j.out_ext = k->values[1];
+  }
+  if (!a.options().empty()) {
+    const char last = a.options().back().letter;
+    if (last == 'J' || last == 'K' || last == 'E')
+      raise(2319, strf("HERest: cannot have -%c as the last option", last));
+  }
+  if (a.has('h')) j.speaker_mask = a.str('h');
+  if (a.has('z')) j.tmf = a.str('z');
+  j.use_input_xform = a.has('a');
+  if (a.has('E'))
+    raise(2319, "HERest: parent transforms (-E) are not supported");
 }
 
 HERestJob herest_job(Args& a) {
@@ -67,11 +96,8 @@ HERestJob herest_job(Args& a) {
   if (a.has('m')) opt.min_examples = static_cast<int>(a.checked_int('m', 0, 1000));
   job.threads = thread_count(a, 1024);
   if (a.has('p')) job.parallel = static_cast<int>(a.checked_int('p', 0, 500));
-  if (a.has('l')) a.checked_int('l', 0, 0100000);
-  // -h, -l and -z concern speakers and transforms: without adaptation HTK
-  // reads them and they change nothing. -a needs an input transform.
-  if (a.has('a'))
-    raise(2319, "HERest: input transforms (-a) need adaptation, which is not supported");
+  if (a.has('l')) job.adapt.max_speaker_utts = static_cast<int>(a.checked_int('l', 0, 0100000));
+  adapt_options(a, job.adapt);
   job.two_data_files = a.has('r');
   job.binary = a.has('B') || cfg.bool_or("HEREST", "SAVEBINARY", MmfConfig::from_config(cfg).save_binary);
 

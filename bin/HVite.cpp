@@ -23,8 +23,10 @@ ToolSpec hvite_tool_spec() {
       {'c', "f", "f", "tied mixture pruning (unused)", "10.0"},
       {'d', "s", "s", "dir to find hmm definitions", "current"},
       {'f', "", "", "output full state alignment", "off"},
+      {'h', "s|ss", "s [s [s]]", "set speaker name pattern", "*.%%%"},
       {'i', "s", "s", "Output transcriptions to MLF s", "off"},
       {'j', "i", "i", "Online MLLR adaptation every i utts (not supported)", "off"},
+      {'k', "", "", "use an input transform", "off"},
       {'l', "s", "s", "dir to store label files", "current"},
       {'m', "", "", "output model alignment", "off"},
       {'n', "i|f", "i [N]", "N-best recognition (using i tokens)", "off"},
@@ -46,7 +48,7 @@ ToolSpec hvite_tool_spec() {
       standard_option('G'),
       standard_option('H'),
       standard_option('I'),
-      {'J', "s|s", "dir [ext]", "Set input transform dir (unused)", "none"},
+      {'J', "s|s", "dir [ext]", "Set input transform dir", "none"},
       standard_option('L'),
       standard_option('P'),
       standard_option('X'),
@@ -59,9 +61,26 @@ ToolSpec hvite_tool_spec() {
       " parameter data (htk) or text rows (text); each word is printed as \"start end word score\"\n"
       " as soon as every surviving token agrees on it, then \".\" at the end.\n"
       " -R cannot be combined with -n.\n"
-      " -J is accepted as in HTK scripts; as in HTK, no input transform is\n"
-      " applied without -k (adaptation is not supported).\n";
+      " -k applies each speaker's transform (HERest -u a's MLLRMEAN, or CMLLR with\n"
+      " one transform for all classes) found in the -J directories; incremental\n"
+      " adaptation (-j) is not supported.\n";
   return spec;
+}
+
+// -k -J -h as HTK's XFInfo; -J and -h must be followed by another option.
+void xform_options(const Args& a, HViteOptions& o) {
+  o.use_xform = a.has('k');
+  for (const OptionValue* v : a.all('J')) {
+    o.xform_dirs.push_back(v->values[0]);
+    if (v->values.size() > 1) o.xform_ext = v->values[1];
+  }
+  if (const OptionValue* h = a.last('h'))  // the input mask: the second, else the first
+    o.speaker_mask = h->values.size() > 1 ? h->values[1] : h->values[0];
+  if (!a.options().empty()) {
+    const char last = a.options().back().letter;
+    if (last == 'J') raise(2319, "HVite: cannot have -J as the last option");
+    if (last == 'h') raise(2319, "HERest: cannot have -h as the last option");
+  }
 }
 
 HViteOptions hvite_options_from(const Args& a) {
@@ -75,6 +94,7 @@ HViteOptions hvite_options_from(const Args& a) {
   d.models = a.has('m');
   if (a.has('i')) o.out_mlf = a.str('i');
   if (a.has('j')) raise(3230, "HVite: incremental adaptation (-j) is not supported");
+  xform_options(a, o);
   o.threads = thread_count(a, 256);
   if (a.has('l')) o.lab_dir = a.str('l');
   if (a.has('n')) {

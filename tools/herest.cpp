@@ -109,6 +109,7 @@ void print_header(const HERestJob& job, const HmmSet& hs, const EmbeddedTrainer&
     if (opt.update.trans) up += "Transitions ";
     if (opt.update.means) up += "Means ";
     if (opt.update.vars) up += "Variances ";
+    if (opt.update.xform) up += "XForms ";
     if (opt.update.weights && trainer.flat().max_mix > 1) up += "MixWeights ";
     r.print(up + "\n\n ");
     if (job.parallel >= 0) r.printf("Parallel-Mode[%d] ", job.parallel);
@@ -158,8 +159,18 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
   load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2321, r);
+  const fb::UpdateFlags& uf = job.train.update;
+  if (uf.xform && (uf.trans || uf.means || uf.vars || uf.weights))
+    raise(999, "Can only update linear transforms OR model parameters!");
+  if (uf.xform && job.parallel == 0) raise(999, "HERest: -u a cannot merge accumulators (-p 0)");
+  if (job.adapt.use_input_xform && !uf.xform)
+    raise(999, "HERest: input transforms (-a) are supported only with -u a");
   EmbeddedTrainer trainer(hs, job.train, r);
   print_header(job, hs, trainer, r);
+  if (uf.xform) {
+    run_adapt(job.adapt, hs, trainer, job.train, job.files, labels, cfg, mcfg.save_binary, r);
+    return;
+  }
 
   if (job.parallel == 0) {
     for (const std::string& f : job.files)

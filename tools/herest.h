@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hmmdefs/train/embedded_trainer.h"
+#include "tools/herest_adapt.h"
 #include "htkio/base/config.h"
 #include "htkio/base/report.h"
 #include "htkio/labels/label.h"
@@ -31,6 +32,7 @@ struct HERestJob {
   std::string stats_file;              // -s
   std::string out_dir, out_ext;        // -M, -o
   bool binary = false;                 // -B or HEREST: SAVEBINARY
+  AdaptJob adapt;                      // -u a: -J -K -h -z -l
 };
 
 // The whole tool. HtkError as HERest; nothing is written unless it succeeds.

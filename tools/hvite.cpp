@@ -1,5 +1,7 @@
 #include "tools/hvite.h"
 
+#include "hmmdefs/adapt/adapt_library.h"
+#include "hmmdefs/adapt/apply_xform.h"
 #include "hmmdefs/mmf/mmf.h"
 #include "htkio/base/error.h"
 #include "htkio/base/files.h"
@@ -64,6 +66,11 @@ struct HVite::Impl {
   ModelCatalog catalog;  // the models the network expansion may use
   LabelStore labels;
   LabelOptions out_labels;
+  // -k
+  std::unique_ptr<AdaptLibrary> xforms;
+  MeanStore means;
+  const LinXForm* feature_xform = nullptr;  // CMLLR
+  std::string speaker;
 };
 
 HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
@@ -79,6 +86,15 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   im.hs.allow_tee = true;  // HVite keeps tee (entry->exit) transitions
   load_tool_hmm_set(im.hs, {opt.mmfs, opt.hmm_list, opt.hmm_dir, opt.hmm_ext}, mcfg, 3228, rep);
   im.models = std::make_unique<DecoderModels>(im.hs);
+  if (opt.use_xform)
+    im.xforms = std::make_unique<AdaptLibrary>(im.hs, [dirs = opt.xform_dirs](const std::string& n)
+                                                          -> std::optional<MacroFile> {
+      for (const std::string& d : dirs) {
+        const std::string f = join_path(d, n);
+        if (file_exists(f)) return MacroFile{f, read_file(f, 7010, "InitXFormScanner")};
+      }
+      return std::nullopt;
+    });
   if (rep.tracing(T_TOP))
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
   im.dict = with_frame(3213, "Main: ReadDict failed", [&] { return Dictionary::load(opt.dict_file); });
@@ -194,7 +210,26 @@ Observations HVite::read_data(const std::string& file) const {
     raise(8571, strf("ProcessFile: data in %s has %d values per frame but the models expect %d",
                      file.c_str(), obs.dim(), m.vec_size()));
   to_stream_order(obs.data, obs.kind, m.swidth());
+  if (const LinXForm* xf = impl_->feature_xform)
+    for (int t = 0; t < obs.frames(); ++t) apply_lin_xform(*xf, obs.data.row(t).data(), obs.dim());
   return obs;
+}
+
+// HTK's UpdateSpkrStats for an input transform: a new speaker's transform
+// is loaded and the models (or, for CMLLR, the observations) adapted.
+void HVite::adapt_to(const std::string& file) {
+  Impl& im = *impl_;
+  std::string spkr;
+  if (!mask_match(opt_.speaker_mask, file, &spkr))
+    raise(999, "Input xform mask " + opt_.speaker_mask + " does not match filename " + file);
+  if (spkr == im.speaker && im.models) return;
+  im.speaker = spkr;
+  const std::string name = opt_.xform_ext.empty() ? spkr : spkr + "." + opt_.xform_ext;
+  const AdaptXFormPtr x = im.xforms->xform(name);
+  im.feature_xform = shared_feature_xform(*x);
+  im.means.apply(*x);
+  im.models = std::make_unique<DecoderModels>(im.hs);
+  if (im.feature_xform) im.models->set_log_det(static_cast<float>(0.5 * im.feature_xform->log_det));
 }
 
 // HTK's -T 1 line for a file: the best path's words and its scores.
@@ -283,6 +318,15 @@ bool HVite::decode(const std::string& file, const Observations& obs, Decoder& de
   return res.survived;
 }
 
+struct HVite::Outputs {
+  Outputs(Reporter& rep, long files)
+      : err_rep(rep.tool(), stderr), progress(rep.tool(), files, {&rep, &err_rep}) {}
+  Reporter err_rep;
+  ProgressLine progress;
+  std::unique_ptr<MlfWriter> mlf;
+  std::vector<std::pair<std::string, Transcription>> label_files;
+};
+
 void HVite::run(const std::vector<std::string>& files) {
   const bool top = rep_.tracing(T_TOP);
   if (!impl_->net && top) {
@@ -290,13 +334,29 @@ void HVite::run(const std::vector<std::string>& files) {
                                  : "Label file will be used to align each file\n");
     rep_.flush();
   }
-  Reporter err_rep(rep_.tool(), stderr);
-  std::unique_ptr<MlfWriter> mlf;
-  if (!opt_.out_mlf.empty()) mlf = std::make_unique<MlfWriter>(opt_.out_mlf, impl_->out_labels);
-  std::vector<std::pair<std::string, Transcription>> label_files;
-  std::vector<Workspace> spaces(worker_count(files.size(), opt_.threads));
-  ProgressLine progress(rep_.tool(), static_cast<long>(files.size()), {&rep_, &err_rep});
+  Outputs outs(rep_, static_cast<long>(files.size()));
+  if (!opt_.out_mlf.empty())
+    outs.mlf = std::make_unique<MlfWriter>(opt_.out_mlf, impl_->out_labels);
+  if (!opt_.use_xform) {
+    run_files(files, outs);
+  } else {  // one speaker's run of files at a time, each with its models
+    for (size_t i = 0; i < files.size();) {
+      adapt_to(files[i]);
+      size_t j = i + 1;
+      std::string s;
+      while (j < files.size() && mask_match(opt_.speaker_mask, files[j], &s) &&
+             s == impl_->speaker)
+        ++j;
+      run_files({files.begin() + i, files.begin() + j}, outs);
+      i = j;
+    }
+  }
+  if (outs.mlf) outs.mlf->commit();
+  for (const auto& lf : outs.label_files) write_label_file(lf.first, lf.second, impl_->out_labels);
+}
 
+void HVite::run_files(const std::vector<std::string>& files, Outputs& outs) {
+  std::vector<Workspace> spaces(worker_count(files.size(), opt_.threads));
   struct Item {
     const std::string* file = nullptr;
     FileOutcome out;
@@ -308,21 +368,19 @@ void HVite::run(const std::vector<std::string>& files) {
         FileOutcome& o = it.out;
         rep_.print(o.log);
         rep_.flush();
-        for (const auto& w : o.warnings) err_rep.warning(w.first, w.second);
-        progress.file_done(o.frames);
+        for (const auto& w : o.warnings) outs.err_rep.warning(w.first, w.second);
+        outs.progress.file_done(o.frames);
         if (o.has_lattice) write_file_atomic(o.lattice_name, o.lattice_text, 3211);
         if (!o.has_labels) return;
-        if (mlf)
-          mlf->add(o.label_name, o.labels);
+        if (outs.mlf)
+          outs.mlf->add(o.label_name, o.labels);
         else
-          label_files.emplace_back(o.label_name, std::move(o.labels));
+          outs.label_files.emplace_back(o.label_name, std::move(o.labels));
       },
       [&](Item& it) {  // what the failing file logged before its error
         rep_.print(it.out.log);
         rep_.flush();
       });
-  if (mlf) mlf->commit();
-  for (const auto& lf : label_files) write_label_file(lf.first, lf.second, impl_->out_labels);
 }
 
 }  // namespace ghtk

@@ -46,6 +46,12 @@ struct HViteOptions {
   int n_toks = 0, n_trans = 1;
   std::string lat_ext;            // -z: lattice files (written with -n i > 1, as HTK)
   LatticeFields lat_fields;       // -q
+  // -k: each speaker's adaptation transform SPEAKER[.ext] (the speaker from
+  // the -h mask) found in the -J directories, applied while decoding.
+  bool use_xform = false;
+  std::vector<std::string> xform_dirs;  // -J dir [ext]
+  std::string xform_ext;
+  std::string speaker_mask = "*.%%%";   // -h (the input mask)
 };
 
 // What decoding one file produced: the summary text HTK prints for it and
@@ -83,6 +89,11 @@ class HVite {
     std::unique_ptr<Decoder> decoder;  // of the recognition network, at `beam`
   };
   void process_into(const std::string& file, Workspace& ws, FileOutcome& out) const;
+  // One run of files decoded with the current models.
+  struct Outputs;
+  void run_files(const std::vector<std::string>& files, Outputs& outs);
+  // -k: the models adapted to the speaker of file.
+  void adapt_to(const std::string& file);
   Observations read_data(const std::string& file) const;
   Decoder& recognition_decoder(Workspace& ws, double beam) const;
   // One decoding pass of obs with dec (made at global beam `beam`); false

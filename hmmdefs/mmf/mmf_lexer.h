@@ -62,6 +62,11 @@ class MmfSource {
   bool read_floats(float* v, int n, bool binary);
   // False if the rest of the file is too short to hold n numbers, so that
   // a corrupt size cannot make us allocate gigabytes.
+  // The whole text and the read position (item lists in base classes are
+  // parsed from the text by hmmdefs/model/itemlist.h).
+  const std::string& text() const { return data_; }
+  size_t offset() const { return pos_; }
+  void seek(size_t pos) { pos_ = pos; }
   bool can_hold(size_t n, bool binary) const {
     size_t left = pos_ < data_.size() ? data_.size() - pos_ : 0;
     return n <= (binary ? left / 4 : left);

@@ -26,6 +26,12 @@ class MmfParser {
   // unless the set already has it; returns macro `name`.
   InputXFormPtr load_xform_file(const std::string& name);
 
+  // For the readers of adaptation files (hmmdefs/adapt): the current
+  // token, the next one, and a <VECSIZE>... linear transform at the token.
+  const Token& token() const { return tok_; }
+  void advance() { next(); }
+  LinXForm lin_xform() { return get_lin_xform(); }
+
  private:
   void next() { tok_ = src_.get_token(); }
   bool is_macro(char type) const { return tok_.sym == Sym::Macro && tok_.macro_type == type; }

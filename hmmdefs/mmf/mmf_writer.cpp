@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "hmmdefs/mmf/mmf.h"
+#include "hmmdefs/mmf/mmf_emitter.h"
 #include "hmmdefs/mmf/mmf_lexer.h"
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
@@ -14,71 +15,10 @@ namespace ghtk {
 
 namespace {
 
-class Writer {
+class Writer : public MmfEmitter {
  public:
   Writer(const HmmSet& hs, bool binary, const MmfConfig& cfg)
-      : hs_(hs), bin_(binary), natural_(cfg.natural_write_order), save_xform_(cfg.save_input_xform) {}
-  std::string out;
-
-  void nl() {
-    if (!bin_) out += '\n';
-  }
-  void sym(Sym s) {
-    if (bin_) {
-      out += ':';
-      out += static_cast<char>(s);
-    } else {
-      out += '<';
-      out += sym_name(s);
-      out += '>';
-    }
-  }
-  void num(short v) {
-    if (!bin_) {
-      out += strf(" %d", v);
-      return;
-    }
-    uint16_t u = static_cast<uint16_t>(v);
-    char b[2] = {static_cast<char>(u >> 8), static_cast<char>(u & 0xff)};
-    if (natural_) std::swap(b[0], b[1]);
-    out.append(b, 2);
-  }
-  void num(float v) {
-    if (!bin_) {
-      out += strf(" %e", v);
-      return;
-    }
-    uint32_t u;
-    std::memcpy(&u, &v, 4);
-    word(u);
-  }
-  void num(int v) {  // transforms' sizes: 4 bytes in binary
-    if (!bin_) {
-      out += strf(" %d", v);
-      return;
-    }
-    word(static_cast<uint32_t>(v));
-  }
-  void word(uint32_t u) {
-    char b[4] = {static_cast<char>(u >> 24), static_cast<char>(u >> 16), static_cast<char>(u >> 8),
-                 static_cast<char>(u)};
-    if (natural_) {
-      std::swap(b[0], b[3]);
-      std::swap(b[1], b[2]);
-    }
-    out.append(b, 4);
-  }
-  void floats(const float* v, int n) {
-    for (int i = 0; i < n; ++i) num(v[i]);
-    nl();
-  }
-  void macro_header(char type, const std::string& name) {
-    out += '~';
-    out += type;
-    out += ' ';
-    out += rewrite_string(name, '"');
-    nl();
-  }
+      : MmfEmitter(binary, cfg.natural_write_order), hs_(hs), save_xform_(cfg.save_input_xform) {}
 
   void options();
   // Each put_* writes a reference `~x "name"` for a macro, else the body;
@@ -89,7 +29,6 @@ class Writer {
   void state(const StateInfo& si, bool in_macro);
   void trans(const TransMat& t, bool in_macro);
   void hmm(const HmmDef& h);
-  void lin_xform(const LinXForm& xf);
   void input_xform(const InputXForm& xf, bool in_macro);
 
  private:
@@ -98,7 +37,7 @@ class Writer {
     return macro.empty() || in_macro;
   }
   const HmmSet& hs_;
-  bool bin_, natural_, save_xform_;
+  bool save_xform_;
 };
 
 void Writer::options() {
@@ -120,46 +59,6 @@ void Writer::options() {
   if (save_xform_ && hs_.input_xform) {
     sym(Sym::InputXForm);
     input_xform(*hs_.input_xform, false);
-  }
-}
-
-void Writer::lin_xform(const LinXForm& xf) {
-  sym(Sym::VecSize);
-  num(xf.vec_size);
-  nl();
-  if (!xf.bias.empty()) {
-    sym(Sym::Offset);
-    nl();
-    sym(Sym::Bias);
-    num(static_cast<short>(xf.bias.size()));
-    nl();
-    floats(xf.bias.data(), static_cast<int>(xf.bias.size()));
-  }
-  if (xf.log_det != 0.0f) {
-    sym(Sym::LogDet);
-    num(xf.log_det);
-    nl();
-  }
-  sym(Sym::BlockInfo);
-  num(static_cast<int>(xf.block_size.size()));
-  for (int b : xf.block_size) num(b);
-  nl();
-  for (size_t i = 0; i < xf.blocks.size(); ++i) {
-    const XFormBlock& b = xf.blocks[i];
-    sym(Sym::Block);
-    num(static_cast<int>(i + 1));
-    nl();
-    sym(Sym::XForm);
-    num(static_cast<short>(b.rows));
-    num(static_cast<short>(b.cols));
-    nl();
-    for (int r = 0; r < b.rows; ++r) floats(b.m.data() + static_cast<size_t>(r) * b.cols, b.cols);
-  }
-  if (!xf.var_floor.empty()) {
-    sym(Sym::Variance);
-    num(static_cast<short>(xf.var_floor.size()));
-    nl();
-    floats(xf.var_floor.data(), static_cast<int>(xf.var_floor.size()));
   }
 }
 

@@ -18,8 +18,8 @@ enum class Key { TransP, State, Dur, Weights, Mix, Mean, Stream, Cov };
 
 class Parser {
  public:
-  Parser(const std::string& text, size_t& pos, HmmSet& hs, char type)
-      : text_(text), pos_(pos), start_(pos), hs_(hs), type_(type) {
+  Parser(const std::string& text, size_t& pos, HmmSet& hs, char type, bool physical)
+      : text_(text), pos_(pos), start_(pos), hs_(hs), type_(type), name_type_(physical ? 'h' : 'l') {
     for (const HmmDef* h : hs.physical_hmms()) {
       max_states_ = std::max(max_states_, h->num_states);
       for (int i = 1; i + 1 < h->num_states; ++i)
@@ -146,16 +146,16 @@ class Parser {
     return i >= 1 && i < static_cast<int>(s.size()) && s[i];
   }
 
-  // Models named by one identifier: an exact logical name, or all logical
-  // names matching a pattern in table order. HTK prepends each.
+  // Models named by one identifier: an exact logical (physical) name, or
+  // all such names matching a pattern in table order. HTK prepends each.
   void ident(std::deque<HmmDef*>& models) {
     const std::string pat = alpha();
     if (pat.find_first_of("*?%") == std::string::npos) {
-      if (MacroEntry* m = hs_.find_macro('l', pat)) models.push_front(m->hmm.get());
+      if (MacroEntry* m = hs_.find_macro(name_type_, pat)) models.push_front(m->hmm.get());
       return;
     }
     for (MacroEntry* m : hs_.table_order())
-      if (m->type == 'l' && pattern_match(m->name, pat)) models.push_front(m->hmm.get());
+      if (m->type == name_type_ && pattern_match(m->name, pat)) models.push_front(m->hmm.get());
   }
   void add(Item it) { items_.push_front(it); }
 
@@ -265,14 +265,16 @@ class Parser {
   size_t start_;
   HmmSet& hs_;
   char type_;
+  char name_type_;  // 'l': logical names, 'h': physical ones
   int max_states_ = 0, max_mixes_ = 0;
   std::deque<Item> items_;
 };
 
 }  // namespace
 
-ItemList parse_item_list(const std::string& text, size_t& pos, HmmSet& hs, char type) {
-  return Parser(text, pos, hs, type).parse();
+ItemList parse_item_list(const std::string& text, size_t& pos, HmmSet& hs, char type,
+                         bool physical) {
+  return Parser(text, pos, hs, type, physical).parse();
 }
 
 }  // namespace ghtk

@@ -33,6 +33,9 @@ struct ItemList {
 // allowed) and leaves pos after the closing '}'. `type` is the type the
 // command requires (' ' for any). HtkError 7230 on a syntax error (the
 // message shows the list so far), 7231 on mixed types.
-ItemList parse_item_list(const std::string& text, size_t& pos, HmmSet& hs, char type = ' ');
+// Model names are logical ones, or physical ones with `physical` (HTK's
+// SetParsePhysicalHMM, as base classes read them).
+ItemList parse_item_list(const std::string& text, size_t& pos, HmmSet& hs, char type = ' ',
+                         bool physical = false);
 
 }  // namespace ghtk

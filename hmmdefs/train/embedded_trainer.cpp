@@ -43,7 +43,8 @@ fb::UpdateFlags parse_update_flags(const std::string& letters) {
       case 'm': f.means = true; break;
       case 'v': f.vars = true; break;
       case 'w': f.weights = true; break;
-      case 'a': case 's': case 'p':
+      case 'a': f.xform = true; break;
+      case 's': case 'p':
         raise(2320, strf("SetuFlags: update flag %c (adaptation) is not supported", c));
       default: raise(2320, strf("SetuFlags: Unknown update flag %c", c));
     }
@@ -238,6 +239,8 @@ bool EmbeddedTrainer::accumulate(Workspace& ws, const std::vector<int>& models,
 }
 
 void EmbeddedTrainer::add_totals(const Workspace& ws) { totals_.add(ws.totals); }
+
+MixPdf* EmbeddedTrainer::gaussian(int g) const { return bind_->gauss[g]; }
 
 HtkAccFormat EmbeddedTrainer::htk_format() const {
   HtkAccFormat f = opts_.acc_format;

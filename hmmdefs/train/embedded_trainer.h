@@ -48,8 +48,8 @@ struct EmbeddedTrainerOptions {
   static EmbeddedTrainerOptions from_config(const Config& cfg);
 };
 
-// Parses HERest's -u letters (t m v w; a s p are HTK's adaptation modes,
-// refused). Throws HtkError 2320 on an unknown letter.
+// Parses HERest's -u letters (t m v w, a: adaptation transforms; s p,
+// HTK's semi-tied and MAP modes, refused). Throws HtkError 2320 on an unknown letter.
 fb::UpdateFlags parse_update_flags(const std::string& letters);
 
 class EmbeddedTrainer {
@@ -102,6 +102,8 @@ class EmbeddedTrainer {
   int64_t total_frames() const { return totals_.frames(); }
   int64_t utterances() const { return totals_.utterances(); }
   const fb::FlatSet& flat() const { return flat_; }
+  // The Gaussian of flat index g (fb::ComponentSink's numbers).
+  MixPdf* gaussian(int g) const;
 
  private:
   struct Binding;  // flat index -> HmmSet objects

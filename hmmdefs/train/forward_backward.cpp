@@ -453,7 +453,8 @@ void ForwardBackward::accumulate(int t, int q, UttAccum& acc) {
     x -= pr;
     occt[i] = (x > MINEARG) ? std::exp(x) : 0.0;
   }
-  if (flags_.means || flags_.vars || flags_.weights) {
+  if (flags_.means || flags_.vars || flags_.weights || (flags_.xform && sink_)) {
+    t_ = t;
     const float* x = obs_ + static_cast<size_t>(t - 1) * set_.dim;
     const float* ot = update_obs_ + static_cast<size_t>(t - 1) * set_.dim;
     const int S = set_.n_streams();
@@ -532,6 +533,8 @@ void ForwardBackward::accumulate_stream(int k, double initx, double other, doubl
     ste_sum += lr;
     if (flags_.weights) wacc[1 + c] += lr;
     if (flags_.means || flags_.vars) accumulate_gaussian(mc.gauss, lr, ot, acc);
+    if (flags_.xform && sink_)
+      sink_->add(mc.gauss, t_, lr, ot + set_.soffset[set_.gauss_stream[mc.gauss]]);
   }
   wacc[0] += ste_sum;
 }

@@ -25,9 +25,19 @@ struct PruneSettings {
   double min_frwd = 10.0;
 };
 
-// Which statistics to gather (HERest -u).
+// Which statistics to gather (HERest -u; xform: -u a, the components'
+// occupations go to a ComponentSink).
 struct UpdateFlags {
   bool trans = true, means = true, vars = true, weights = true;
+  bool xform = false;
+};
+
+// Receives every mixture component's occupation lr at frame t (1-based)
+// with its stream's observation, in HTK's order (HFB's AccAdaptFrame).
+class ComponentSink {
+ public:
+  virtual ~ComponentSink() = default;
+  virtual void add(int gauss, int t, double lr, const float* obs) = 0;
 };
 
 class ForwardBackward {
@@ -44,6 +54,11 @@ class ForwardBackward {
   // left untouched then. data_name is used in messages.
   bool run(const std::vector<int>& models, const float* obs, const float* update_obs, int T,
            UttAccum& acc, Reporter& rep, const std::string& data_name);
+  // With flags.xform, where the component occupations go (null: nowhere).
+  void set_sink(ComponentSink* sink) { sink_ = sink; }
+  // Added to every Gaussian's log density (HTK's det of a CMLLR input
+  // transform that the caller has applied to the aligned observations).
+  void set_log_det(float det) { det_ = det; }
 
  private:
   struct Column {  // one time's slice of a per-model array
@@ -57,7 +72,9 @@ class ForwardBackward {
   double max_model_prob(int q, int t, int minq) const;
   double state_prob(int s, const float* x);
   float stream_prob(int st, const float* x);
-  float gauss_prob(int g, const float* x) { return set_.gaussians.log_prob(g, x, stamp_, gcache_); }
+  float gauss_prob(int g, const float* x) {
+    return set_.gaussians.log_prob(g, x, stamp_, gcache_) + det_;
+  }
   void accumulate_stream(int st, double initx, double other, double occ, const float* x,
                          const float* ot, UttAccum& acc);
   void accumulate_gaussian(int g, double lr, const float* ot, UttAccum& acc) const;
@@ -77,6 +94,9 @@ class ForwardBackward {
   const FlatSet& set_;
   PruneSettings prune_;
   UpdateFlags flags_;
+  ComponentSink* sink_ = nullptr;
+  float det_ = 0.0f;
+  int t_ = 0;  // the frame being accumulated
   // Current utterance.
   std::vector<int> seq_;      // 1..Q: physical model per position
   std::vector<int> off_;      // 1..Q+1: first composite state of each model

@@ -150,7 +150,7 @@ LikelihoodCache DecoderModels::make_cache() const {
 // with their weights, in single precision.
 float DecoderModels::exact_stream(const Stream& s, const float* x, int stamp,
                                   LikelihoodCache& c) const {
-  auto gauss = [&](int m) { return gauss_.log_prob(m - 1, x, stamp, c.gauss); };
+  auto gauss = [&](int m) { return gauss_.log_prob(m - 1, x, stamp, c.gauss) + det_; };
   if (s.end_comp - s.first_comp == 1) return gauss(comps_[s.first_comp].gauss);
   float bx = static_cast<float>(LZERO);
   for (int k = s.first_comp; k < s.end_comp; ++k) {

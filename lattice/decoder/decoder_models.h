@@ -68,6 +68,9 @@ class DecoderModels {
   bool exact() const { return exact_; }
 
   LikelihoodCache make_cache() const;
+  // Added to every Gaussian's log likelihood (HTK's det of a CMLLR
+  // transform applied to the observations: half its log determinant).
+  void set_log_det(float det) { det_ = det; }
   // log b_j(x) of dense state j for frame number `stamp`, computed once
   // per frame per state (and per Gaussian group).
   float state_log_prob(int j, const float* x, int stamp, LikelihoodCache& c) const {
@@ -100,6 +103,7 @@ class DecoderModels {
   std::vector<int> swidth_;
 
   bool exact_ = false;
+  float det_ = 0.0f;
   StreamGaussians gauss_;           // Gaussian m (1-based) is number m-1
   std::vector<int> first_stream_;   // per state (size num_states+2)
   std::vector<char> weighted_;      // per state: stream weights apply
