@@ -42,6 +42,14 @@ void expect_adapted_as_htk(const std::string& k) {
 TEST(HViteAdapt, MllrMeanTransformsAsHtk) { expect_adapted_as_htk("mllr"); }
 TEST(HViteAdapt, CmllrTransformsAsHtk) { expect_adapted_as_htk("cmllr"); }
 
+// The -T 1 lines (best paths, scores, active tokens) as HTK's.
+TEST(HViteAdapt, TraceAsHtk) {
+  TempDir d;
+  const RunResult r = hvite(d, "-T 1 -k -J htk/cmllr cmllr -J classes -h '*/%%%%_*.mfc' ", "x.mlf");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, slurp(gold("out/hvite_cmllr_t1.log")));
+}
+
 TEST(HViteAdaptErrors, MaskNotMatchingIs999) {
   TempDir d;
   const RunResult r =
@@ -50,6 +58,17 @@ TEST(HViteAdaptErrors, MaskNotMatchingIs999) {
   EXPECT_NE(
       r.err.find("Input xform mask */%%%%%%%%%%%%%%%%.mfc does not match filename mfc/spkf_61.mfc"),
       std::string::npos)
+      << r.err;
+}
+
+// HTK 3.4.1: "HVite: cannot have -J as the last option", exit 15.
+TEST(HViteAdaptErrors, TransformDirectoryAsTheLastOption) {
+  TempDir d;
+  std::filesystem::copy(gold("in"), d.path(), std::filesystem::copy_options::recursive);
+  const RunResult r = run(tool("HVite") + " -k -C config -H hmm7b/macros -H hmm7b/hmmdefs -S test.scp "
+                          "-i x.mlf -w wdnet -J classes dict monophones1", d.path());
+  EXPECT_EQ(r.status, 2319 % 256);
+  EXPECT_NE(r.err.find("ERROR [+2319]  HVite: cannot have -J as the last option"), std::string::npos)
       << r.err;
 }
 

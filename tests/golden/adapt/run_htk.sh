@@ -35,3 +35,4 @@ run herest_tmf_savebase HERest -C config -C config.tmf -C config.savebase -S ada
 mkdir -p $G/out/in_mllr $G/out/in_cmllr
 run herest_in_mllr HERest -T 1 -C config -C config.tree1000 -S adapt.scp -I adaptPhones.mlf $H -u a -a -J $G/out/mllr mllr -K $G/out/in_mllr mllr2 -J classes -h "$M" monophones1
 run herest_in_cmllr HERest -T 1 -C config -C config.global -S adapt.scp -I adaptPhones.mlf $H -u a -a -J $G/out/cmllr cmllr -K $G/out/in_cmllr mllr2 -J classes -h "$M" monophones1
+run hvite_cmllr_t1 HVite -T 1 -k -J $G/out/cmllr cmllr -J classes -h "$M" -C config $H -S test.scp -l '*' -i x.mlf -w wdnet -p 0.0 -s 5.0 dict monophones1
