@@ -52,6 +52,22 @@ TEST(AdaptFiles, HtkTransformsAreRewrittenByteForByte) {
   expect_rewritten("bin", "spkm.cmllr", true);
 }
 
+// A TMF as HTK reads it: the macros up to the end of the first transform
+// (HModel reads no token after a transform's last <CLASSXFORM>).
+TEST(AdaptFiles, FirstTransformOfATmfIsRewrittenByteForByte) {
+  HmmSet hs = load_models();
+  const std::string tmf = slurp(gold("out/tmf_savebase/all.tmf"));
+  AdaptLibrary lib(hs, [&](const std::string& n) -> std::optional<MacroFile> {
+    if (n == "spkm.mllr") return MacroFile{"all.tmf", tmf};
+    return std::nullopt;
+  });
+  const AdaptXFormPtr x = lib.xform("spkm.mllr");
+  EXPECT_EQ(x->bclass->macro, "global");  // defined by the TMF itself
+  const size_t a = tmf.find("~a"), b = tmf.find("~a", a + 1);
+  EXPECT_EQ(format_adapt_xform(*x, false), tmf.substr(a, b - a));
+  EXPECT_EQ(format_base_class(*x->bclass, false, 1), tmf.substr(0, a));
+}
+
 TEST(AdaptFiles, TransformsHoldHtksNumbers) {
   HmmSet hs = load_models();
   AdaptLibrary lib = library(hs, {"out/cmllr", "out/tree1000", "in/classes"});
