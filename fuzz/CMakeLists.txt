@@ -8,6 +8,7 @@
 # UBSan after the main suite).
 set(fuzz_mutations_accumulator 2000)
 set(fuzz_mutations_hhed_script 2000)
+set(fuzz_mutations_xform 2000)
 add_library(fuzzsupport STATIC fuzz_input.cpp fuzz_models.cpp)
 target_link_libraries(fuzzsupport PUBLIC ghtk_tools)
 target_compile_definitions(fuzzsupport PUBLIC GHTK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

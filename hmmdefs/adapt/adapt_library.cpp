@@ -79,6 +79,7 @@ BaseClassPtr AdaptLibrary::parse_base_class(MmfParser& p, MmfSource& src) {
   if (p.token().sym == Sym::StreamInfo) {
     const int n = read_count(src, p.token(), "Num Streams Expected");
     if (n >= 10) src.error("Stream limit exceeded");
+    if (n < 1) src.error("Num Streams Expected");
     bc->swidth.resize(n);
     for (int& w : bc->swidth) w = read_count(src, p.token(), "Stream Widths Expected");
     for (int i = 0; i < n; ++i)
@@ -92,7 +93,10 @@ BaseClassPtr AdaptLibrary::parse_base_class(MmfParser& p, MmfSource& src) {
   if (p.token().sym != Sym::NumClasses) src.error("<NUMCLASSES> symbol expected in GetBaseClass");
   const int n =
       read_count(src, p.token(), "Number of baseclasses for regression base class expected");
-  bc->classes.resize(n < 0 ? 0 : n);
+  // Each class takes at least a keyword: a larger count is a corrupt file.
+  if (n < 0 || !src.can_hold(static_cast<size_t>(n), p.token().binary))
+    src.error("Number of baseclasses for regression base class expected");
+  bc->classes.resize(n);
   p.advance();
   get_base_classes(p, src, *bc);
   check_base_class(hs_, *bc);
@@ -251,6 +255,16 @@ template <class T>
 std::shared_ptr<T> AdaptLibrary::load(char type, const std::string& name,
                                       std::map<std::string, std::shared_ptr<T>>& known) {
   if (auto it = known.find(name); it != known.end()) return it->second;
+  // A transform whose parent (or a class set whose file) leads back to
+  // itself would be read for ever.
+  const std::string key = std::string(1, type) + name;
+  if (!loading_.insert(key).second)
+    raise(999, strf("LoadOneXForm: macro ~%c %s refers to itself", type, name.c_str()));
+  struct Done {
+    std::set<std::string>& s;
+    std::string k;
+    ~Done() { s.erase(k); }
+  } done{loading_, key};
   std::optional<MacroFile> file = finder_(name);
   if (!file) raise(7035, "Failed to find macroname " + name);
   MmfSource src(file->path, std::move(file->data), false);

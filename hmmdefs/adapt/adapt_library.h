@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "hmmdefs/adapt/adapt_xform.h"
@@ -59,6 +60,7 @@ class AdaptLibrary {
   std::map<std::string, RegTreePtr> trees_;
   std::map<std::string, AdaptXFormPtr> xforms_;
   std::map<std::string, std::string> files_;
+  std::set<std::string> loading_;  // macros being read (type + name)
 };
 
 // HTK's CheckBaseClass: every Gaussian of the set in exactly one class

@@ -186,6 +186,14 @@ TEST(AdaptFilesErrors, BaseClassMissingComponentsFailsAsHtk) {
   EXPECT_NE(f.text.find("BaseClass check failed"), std::string::npos) << f.text;
 }
 
+TEST(AdaptFilesErrors, CorruptCountsAndSelfReferencesFail) {
+  Failure f = read_error("~b \"b\"\n<MMFIDMASK> *\n<PARAMETERS> MIXBASE\n<NUMCLASSES> 99999999\n");
+  EXPECT_EQ(f.code, 7050) << f.text;
+  f = read_error("~a \"x\"\n<ADAPTKIND>BASE\n<BASECLASS>~b \"global\"\n<PARENTXFORM>~a \"x\"\n");
+  EXPECT_EQ(f.code, 999);
+  EXPECT_NE(f.text.find("refers to itself"), std::string::npos) << f.text;
+}
+
 TEST(AdaptFilesErrors, BadMacroTypeInATransformFileIs7037) {
   const Failure f = read_error("~h \"x\"\n");
   EXPECT_EQ(f.code, 999);
