@@ -26,7 +26,8 @@ void run_hcompv(const HCompVJob& job, Reporter& rep) {
   }
   const int dim = hs.opts.vec_size;
   StreamStats stats(hs, hmm);
-  SegmentSource src{job.config, job.labels, job.label};
+  const std::optional<FeatureXForm> xf = observation_xform(hs);
+  SegmentSource src{job.config, job.labels, job.label, xform_ptr(xf)};
   DataCheck check{hs.opts.parm_kind, dim, job.model_file, 2050, true, hs.opts.swidth};
   ProgressLine progress(rep.tool(), static_cast<long>(job.data_files.size()), {&rep});
   for (const std::string& f : job.data_files)
@@ -65,6 +66,7 @@ void run_hcompv_cmv(const CmvJob& job, Reporter& rep) {
   rep.printf("\n  HCompV: %s ......\n\n", title);
   rep.flush();
   CmvAccumulator acc;
+  const std::optional<FeatureXForm> xf = observation_xform(*job.config);  // MATTRANFN
   std::string kind;
   int dim = 0;
   ProgressLine progress(rep.tool(), static_cast<long>(job.data_files.size()), {&rep});
@@ -73,7 +75,7 @@ void run_hcompv_cmv(const CmvJob& job, Reporter& rep) {
     if (!mask_match(job.speaker_mask, f, &spk))
       raise(2039,
             strf("HCompV: AccGenUtt: speaker pattern matching failure on file: %s\n", f.c_str()));
-    const Observations obs = read_observations(f, *job.config, 2050, "LoadFile");
+    const Observations obs = read_observations(f, *job.config, 2050, "LoadFile", xform_ptr(xf));
     if (has(obs.kind, HASZEROM) && job.flags.find('m') != std::string::npos)
       rep.warning(2021, "HCompV: AccGenUtt: qualifier _Z not appropriate when calculating means!\n");
     if (obs.dim() != dim) {

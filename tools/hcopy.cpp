@@ -6,6 +6,7 @@
 #include "htkio/base/strings.h"
 #include "htkio/parm/extname.h"
 #include "htkio/parm/waveform_source.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 namespace {
@@ -91,7 +92,7 @@ Observations chop_observations(const Observations& obs, double& start, double& e
 }
 
 Copier::Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep)
-    : opt_(opt), cfg_(cfg), rep_(rep) {
+    : opt_(opt), cfg_(cfg), rep_(rep), xform_(observation_xform(cfg)) {
   if (!opt_.source_format.empty()) cfg_.set("HPARM", "SOURCEFORMAT", opt_.source_format);
   if (auto s = cfg_.get_string("HCOPY", "TARGETKIND")) {
     tgt_kind_ = kind_from_string(*s);
@@ -205,7 +206,7 @@ void Copier::open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) 
     obs = std::move(in.obs);
     obs.data = obs.data.array().round().max(-32768.0f).min(32767.0f);
   } else {
-    obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_, &rep);
+    obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_, &rep, xform_ptr(xform_));
   }
   if (!first) {
     if (obs.sample_period != g.out.sample_period)

@@ -3,6 +3,7 @@
 // 3.4.1's HCopy does.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "htkio/base/error.h"
 #include "htkio/base/report.h"
 #include "htkio/labels/label.h"
+#include "htkio/parm/feature_xform.h"
 #include "htkio/parm/parm.h"
 
 namespace ghtk {
@@ -77,6 +79,7 @@ class Copier {
   CopyOptions opt_;
   Config cfg_;
   Reporter& rep_;
+  std::optional<FeatureXForm> xform_;  // MATTRANFN's, applied to every frame
   ParmKind tgt_kind_ = ANON;  // HCopy's tgtPK: config, then the first group's kind
   std::unique_ptr<LabelStore> store_;
   std::unique_ptr<MlfWriter> mlf_;

@@ -20,8 +20,8 @@ namespace {
 
 // A data file as the models see it: read and put in stream order.
 Observations model_observations(const std::string& file, const Config& cfg,
-                                const EmbeddedTrainer& trainer) {
-  Observations obs = read_observations(file, cfg, 7350, "HFB");
+                                const EmbeddedTrainer& trainer, const FeatureXForm* xf) {
+  Observations obs = read_observations(file, cfg, 7350, "HFB", xf);
   to_stream_order(obs.data, obs.kind, trainer.flat().swidth);
   return obs;
 }
@@ -30,7 +30,7 @@ Observations model_observations(const std::string& file, const Config& cfg,
 
 int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& files,
                      const LabelStore& labels, const Config& cfg, int threads, Reporter& rep,
-                     bool two_data_files) {
+                     bool two_data_files, const FeatureXForm* xf) {
   const size_t step = two_data_files ? 2 : 1, n = files.size() / step;
   const Config align_cfg = two_data_files ? cfg.channel("HPARM1", "HPARM") : cfg;
   const Config update_cfg = cfg.channel("HPARM2", "HPARM");
@@ -73,14 +73,14 @@ int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& f
           it.skipped = true;
           return;
         }
-        const Observations obs = model_observations(file, align_cfg, trainer);
+        const Observations obs = model_observations(file, align_cfg, trainer, xf);
         it.frames = obs.frames();
         if (!two_data_files) {
           it.skipped = !trainer.accumulate(*spaces[w], models, obs, file, r);
           return;
         }
         const std::string& second = *(it.file + 1);
-        const Observations update = model_observations(second, update_cfg, trainer);
+        const Observations update = model_observations(second, update_cfg, trainer, xf);
         if (update.frames() != obs.frames())
           raise(7326, "HFB: Paired training files must be same length for single pass retraining");
         it.skipped = !trainer.accumulate(*spaces[w], models, obs, file, r, &update);
@@ -157,7 +157,7 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   if (job.parallel != 0) setup_labels(job, cfg, labels);
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
-  load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2321, r);
+  load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext, &cfg}, mcfg, 2321, r);
   EmbeddedTrainer trainer(hs, job.train, r);
   print_header(job, hs, trainer, r);
 
@@ -168,8 +168,9 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
     const bool pairs = job.two_data_files;
     if (pairs && job.files.size() % 2 != 0)
       raise(2319, "HERest: Must be even num of training files for single pass training");
+    const std::optional<FeatureXForm> xf = observation_xform(hs);
     const int skipped =
-        accumulate_files(trainer, job.files, labels, cfg, job.threads, r, pairs);
+        accumulate_files(trainer, job.files, labels, cfg, job.threads, r, pairs, xform_ptr(xf));
     if (skipped > 0)
       r.printf(" %d of %d utterances could not be aligned and were skipped\n", skipped,
                static_cast<int>(job.files.size() / (pairs ? 2 : 1)));

@@ -11,6 +11,7 @@
 #include "htkio/base/config.h"
 #include "htkio/base/report.h"
 #include "htkio/labels/label.h"
+#include "htkio/parm/feature_xform.h"
 
 namespace ghtk {
 
@@ -40,8 +41,10 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& rep);
 // labels, on `threads` threads, HTK's per-utterance trace lines in file
 // order. Utterances that cannot be aligned are warned about and skipped;
 // returns how many. With two_data_files, files are (align, update) pairs.
+// The model set's input transform `xf`, if any, is applied to every file
+// (both channels of a pair inherit it, as HTK's HPARM1/HPARM2 do).
 int accumulate_files(EmbeddedTrainer& trainer, const std::vector<std::string>& files,
                      const LabelStore& labels, const Config& cfg, int threads, Reporter& rep,
-                     bool two_data_files = false);
+                     bool two_data_files = false, const FeatureXForm* xf = nullptr);
 
 }  // namespace ghtk

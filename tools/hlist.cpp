@@ -1,5 +1,6 @@
 #include "tools/hlist.h"
 
+#include <optional>
 #include <vector>
 
 #include "htkio/base/error.h"
@@ -8,6 +9,7 @@
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_obs.h"
 #include "htkio/parm/waveform_source.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 namespace {
@@ -96,7 +98,8 @@ class Lister {
 
   void parms(const ParmSource& src, const Config& cfg) {
     const ParmKind tgt = target_kind(src.file_kind, cfg);
-    const Observations table = source_table(src, tgt, cfg, &out_);
+    const std::optional<FeatureXForm> xf = observation_xform(cfg);  // MATTRANFN
+    const Observations table = source_table(src, tgt, cfg, &out_, xform_ptr(xf));
     set_width(8);
     const long n = table.frames();
     const int vec_size = table.dim() - (null_energy_column(tgt, table.dim()) >= 0 ? 1 : 0);

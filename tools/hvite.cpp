@@ -64,6 +64,7 @@ struct HVite::Impl {
   ModelCatalog catalog;  // the models the network expansion may use
   LabelStore labels;
   LabelOptions out_labels;
+  std::optional<FeatureXForm> input_xform;  // applied to every file read
 };
 
 HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
@@ -77,7 +78,8 @@ HVite::HVite(const HViteOptions& opt, const Config& cfg, Reporter& rep)
   if (!opt.lab_in_format.empty()) im.labels.set_format(opt.lab_in_format);
   const MmfConfig mcfg = MmfConfig::from_config(cfg);
   im.hs.allow_tee = true;  // HVite keeps tee (entry->exit) transitions
-  load_tool_hmm_set(im.hs, {opt.mmfs, opt.hmm_list, opt.hmm_dir, opt.hmm_ext}, mcfg, 3228, rep);
+  load_tool_hmm_set(im.hs, {opt.mmfs, opt.hmm_list, opt.hmm_dir, opt.hmm_ext, &cfg}, mcfg, 3228, rep);
+  im.input_xform = observation_xform(im.hs);
   im.models = std::make_unique<DecoderModels>(im.hs);
   if (rep.tracing(T_TOP))
     rep.printf("Read %d physical / %d logical HMMs\n", im.hs.num_physical(), im.hs.num_logical());
@@ -182,10 +184,12 @@ Decoder& HVite::recognition_decoder(Workspace& ws, double beam) const {
   return *ws.decoder;
 }
 
+const FeatureXForm* HVite::input_xform() const { return xform_ptr(impl_->input_xform); }
+
 // The file's observations, checked against the models (HTK's ProcessFile).
 Observations HVite::read_data(const std::string& file) const {
   const DecoderModels& m = *impl_->models;
-  Observations obs = read_observations(file, cfg_, 3250, "ProcessFile");
+  Observations obs = read_observations(file, cfg_, 3250, "ProcessFile", input_xform());
   if (plain_kind(obs.kind) != plain_kind(m.parm_kind()))
     raise(3231, strf("ProcessFile: Incompatible sample kind %s vs %s",
                      kind_to_string(plain_kind(obs.kind)).c_str(),

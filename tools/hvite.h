@@ -75,6 +75,8 @@ class HVite {
   const Network* network() const;
   const Dictionary& dictionary() const;
   const HViteOptions& options() const { return opt_; }
+  // The input transform applied to the files read (null: none).
+  const FeatureXForm* input_xform() const;
 
  private:
   // What one worker thread keeps from file to file.

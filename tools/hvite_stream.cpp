@@ -141,6 +141,8 @@ void recognise_stream(const HVite& hv, StreamFormat fmt, const std::string& inpu
   if (!hv.network()) raise(3230, "HVite: streaming (-R) needs a network (-w file)");
   if (hv.options().n_toks > 1)
     raise(3230, "HVite: streaming (-R) gives the 1-best only, not with -n");
+  if (hv.input_xform())
+    raise(3230, "HVite: streaming (-R) does not apply the models' input transform");
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, std::fclose);
   if (input != "-") {
     file.reset(std::fopen(input.c_str(), "rb"));

@@ -43,7 +43,7 @@ void check_data(const std::string& fn, const Observations& obs, const DataCheck&
 int visit_segments(const std::string& data_file, const SegmentSource& src,
                    const DataCheck& check, const SegmentFilter& keep,
                    const std::function<void(const float*, int)>& visit) {
-  Observations obs = read_observations(data_file, *src.config, check.code, "LoadFile");
+  Observations obs = read_observations(data_file, *src.config, check.code, "LoadFile", src.xform);
   check_data(data_file, obs, check);
   to_stream_order(obs.data, obs.kind, check.swidth);
   const int n = obs.frames();
@@ -73,7 +73,8 @@ LoadedModel load_trainer_model(const TrainJob& job, int load_code, int code, con
   m.mcfg = MmfConfig::from_config(*job.config);
   m.hs = with_frame(load_code, strf("%s: LoadHMMSet failed", where),
                     [&] { return load_single_hmm(job.mmf_files, job.model_file, m.mcfg, &rep); });
-  check_input_xform(m.hs, true);
+  check_input_xform(m.hs);
+  adopt_config_xform(m.hs, *job.config);
   if (m.hs.kind == HSetKind::Tied || m.hs.kind == HSetKind::Discrete)
     raise(code, strf("%s: only continuous-density models are supported", where));
   m.hmm = m.hs.find_physical(strip_extension(base_name(job.model_file)));
@@ -85,7 +86,8 @@ LoadedModel load_trainer_model(const TrainJob& job, int load_code, int code, con
 void load_job_segments(const TrainJob& job, const HmmSet& hs, int code, int min_len,
                        SegmentStore& store, Reporter& rep) {
   ProgressLine progress(rep.tool(), static_cast<long>(job.data_files.size()), {&rep});
-  const SegmentSource src{job.config, job.labels, job.label};
+  const std::optional<FeatureXForm> xf = observation_xform(hs);
+  const SegmentSource src{job.config, job.labels, job.label, xform_ptr(xf)};
   const DataCheck check{hs.opts.parm_kind, hs.opts.vec_size, job.model_file, code, false,
                         hs.opts.swidth};
   for (const std::string& f : job.data_files)

@@ -16,6 +16,7 @@
 #include "htkio/base/config.h"
 #include "htkio/base/report.h"
 #include "htkio/labels/label.h"
+#include "htkio/parm/feature_xform.h"
 #include "htkio/parm/parmkind.h"
 
 namespace ghtk {
@@ -46,6 +47,7 @@ struct SegmentSource {
   const Config* config = nullptr;
   const LabelStore* labels = nullptr;  // needed when label is set
   std::string label;                   // "" = whole files
+  const FeatureXForm* xform = nullptr; // the model set's input transform
 };
 
 // Reads data_file (converted to the configured target kind), checks it

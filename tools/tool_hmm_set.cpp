@@ -1,5 +1,9 @@
 #include "tools/tool_hmm_set.h"
 
+#include <cstdio>
+
+#include "hmmdefs/mmf/config_input_xform.h"
+#include "hmmdefs/model/input_xform_apply.h"
 #include "htkio/base/error.h"
 #include "htkio/labels/label.h"
 
@@ -13,18 +17,37 @@ void load_tool_hmm_set(HmmSet& hs, const ToolHmmSource& src, const MmfConfig& cf
   });
   with_frame(code, "Initialise: LoadHMMSet failed",
              [&] { load_hmm_set(hs, src.hmm_dir, src.hmm_ext, cfg, &rep); });
-  check_input_xform(hs, src.reads_observations);
+  check_input_xform(hs);
+  if (src.config) adopt_config_xform(hs, *src.config);
 }
 
-void check_input_xform(const HmmSet& hs, bool reads_observations) {
+void adopt_config_xform(HmmSet& hs, const Config& cfg) {
+  InputXFormPtr x = load_config_input_xform(cfg);
+  if (!x) return;
+  std::string assumed;
+  set_parm_hmm_set(hs, x, *cfg.get_string("HPARM", "MATTRANFN"), &assumed);
+  // HTK's HRError: printed, and the run goes on.
+  if (!assumed.empty()) std::fprintf(stderr, "  ERROR [+6396]  %s\n", assumed.c_str());
+}
+
+std::optional<FeatureXForm> observation_xform(const Config& cfg) {
+  InputXFormPtr x = load_config_input_xform(cfg);
+  if (!x) return std::nullopt;
+  return feature_xform(*x);
+}
+
+void check_input_xform(const HmmSet& hs) {
   if (!hs.input_xform) return;
   const InputXForm& xf = *hs.input_xform;
-  if (xf.xform.blocks.size() != 1) raise_fatal(999, "Only full linear transforms currently supported");
+  feature_xform(xf);  // the check of its blocks
   std::string speaker;
   if (!hs.opts.hmm_set_id.empty() && !mask_match(xf.mmf_id_mask, hs.opts.hmm_set_id, &speaker))
     raise_fatal(6396, "HMM Set " + hs.opts.hmm_set_id + " is not compatible with InputXForm");
-  if (reads_observations)
-    raise(999, "SetParmHMMSet: input transforms (<INPUTXFORM>) are not applied to observations by GraspHTK");
+}
+
+std::optional<FeatureXForm> observation_xform(const HmmSet& hs) {
+  if (!hs.input_xform) return std::nullopt;
+  return feature_xform(*hs.input_xform);
 }
 
 void save_tool_hmm_set(HmmSet& hs, const std::string& hmm_dir, const std::string& hmm_ext,

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "hmmdefs/mmf/mmf.h"
+#include "htkio/parm/feature_xform.h"
 
 namespace ghtk {
 
@@ -15,15 +18,32 @@ struct ToolHmmSource {
   std::vector<std::string> mmf_files;  // -H
   std::string hmm_list;
   std::string hmm_dir, hmm_ext;        // -d, -x
-  bool reads_observations = true;      // false for HHEd
+  // The front end's configuration: its MATTRANFN meets the set's own
+  // transform (adopt_config_xform). Null for HHEd.
+  const Config* config = nullptr;
 };
 
-// HTK's SetParmHMMSet on a set with an input transform: only one full
-// block is taken (HtkError 999), and the transform's MMFIDMASK must match
-// the set's <HMMSETID> if it has one (6396). Our observation readers do not apply
-// input transforms yet, so a tool reading observations refuses such a set
-// (999) instead of decoding without it.
-void check_input_xform(const HmmSet& hs, bool reads_observations);
+// HTK's SetParmHMMSet on a set with an input transform (every tool, HHEd
+// too, as LoadHMMSet calls it): only one full block is taken (HtkError
+// 999), and the transform's MMFIDMASK must match the set's <HMMSETID> if
+// it has one (6396).
+void check_input_xform(const HmmSet& hs);
+
+// The configuration's MATTRANFN, if set, loaded and met with the set's
+// transform as HTK's SetParmHMMSet does (config_input_xform.h), HTK's
+// non-fatal 6396 printed on stderr. Afterwards hs.input_xform is the
+// transform the front end applies (of a set with a transform of the same
+// name, the set's own: HTK applies the configured copy, assumed equal).
+void adopt_config_xform(HmmSet& hs, const Config& cfg);
+
+// What the front end applies to the observations read for `hs`: its input
+// transform's matrix, or nothing.
+std::optional<FeatureXForm> observation_xform(const HmmSet& hs);
+// For a tool without models (HCopy, HList): MATTRANFN's, or nothing.
+std::optional<FeatureXForm> observation_xform(const Config& cfg);
+inline const FeatureXForm* xform_ptr(const std::optional<FeatureXForm>& x) {
+  return x ? &*x : nullptr;
+}
 
 void load_tool_hmm_set(HmmSet& hs, const ToolHmmSource& src, const MmfConfig& cfg, int code,
                        Reporter& rep);

@@ -25,6 +25,11 @@ class MmfParser {
   // or its one transform without a header, defined as macro `name`
   // unless the set already has it; returns macro `name`.
   InputXFormPtr load_xform_file(const std::string& name);
+  // HTK LoadInputXForm with no model set (HParm's MATTRANFN): the file's
+  // one transform, with or without a `~j "name"` header, named `name`.
+  // A header of another type or name: HtkFatalError 999, framed as HTK's
+  // LoadMat frames it.
+  InputXFormPtr load_standalone_xform(const std::string& name);
 
  private:
   void next() { tok_ = src_.get_token(); }

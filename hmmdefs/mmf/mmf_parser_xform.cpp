@@ -112,6 +112,7 @@ void MmfParser::get_option_input_xform() {
   next();
   if (!is_macro('j')) {
     hs_.input_xform = get_input_xform();
+    hs_.input_xform_file = src_.name();
     return;
   }
   std::string name;
@@ -147,6 +148,33 @@ InputXFormPtr MmfParser::load_xform_file(const std::string& name) {
   if (InputXFormPtr x = hs_.find_input_xform(name)) return x;
   define_input_xform(name, InputXForm::kLoadedFidx);  // a file without the macro header
   return hs_.find_input_xform(name);
+}
+
+namespace {
+[[noreturn]] void standalone_failure(const std::string& why, const std::string& file) {
+  HtkFatalError e(999, "LoadInputXForm: " + why);
+  e.wrap(999, "Cannot correctly load input transform from file " + file);
+  throw e;
+}
+}  // namespace
+
+InputXFormPtr MmfParser::load_standalone_xform(const std::string& name) {
+  next();
+  if (tok_.sym == Sym::Macro) {
+    if (tok_.macro_type != 'j')
+      standalone_failure("Only Input Transform can be specified with no model set " + src_.name(),
+                         src_.name());
+    std::string mname;
+    if (!src_.read_string(mname))
+      standalone_failure("Input XForm macro name expected in macro file " + src_.name(), src_.name());
+    if (mname != name)
+      standalone_failure("Inconsistent macro names  " + name + " and " + mname + " in file " +
+                             src_.name(), src_.name());
+    next();
+  }
+  InputXFormPtr x = get_input_xform();
+  x->macro = name;
+  return x;
 }
 
 }  // namespace ghtk

@@ -175,6 +175,9 @@ class HmmSet {
   int edit_fidx = 0;
   // The input transform of the set (<INPUTXFORM> in ~o), or null.
   InputXFormPtr input_xform;
+  // The file an inline <INPUTXFORM> was read from: HTK names such a
+  // transform after it in its messages.
+  std::string input_xform_file;
   // The ~j macros, kept apart from the table because nothing but the
   // options refers to them; in definition order.
   std::vector<InputXFormPtr> input_xform_macros;

@@ -74,6 +74,7 @@ void UttAccum::clear() {
   touched_.clear();
   example_models_.clear();
   log_prob = 0.0;
+  jacobian = 0.0;
   frames = 0;
 }
 
@@ -89,6 +90,7 @@ void AccTotals::add(const UttAccum& u) {
   }
   for (int m : u.example_models_) examples_[m] += 1;
   log_prob_ += to_fixed(u.log_prob);
+  log_prob_ += to_fixed(u.jacobian);
   frames_ += u.frames;
   ++utterances_;
 }

@@ -58,6 +58,7 @@ class UttAccum {
   void clear();
   const AccLayout& layout() const { return *layout_; }
   double log_prob = 0.0;  // total log likelihood of the utterance
+  double jacobian = 0.0;  // the input transform's log determinant term, added after it
   int frames = 0;
 
  private:

@@ -184,6 +184,7 @@ EmbeddedTrainer::EmbeddedTrainer(HmmSet& hs, const EmbeddedTrainerOptions& optio
   if (hs.kind == HSetKind::Tied || hs.kind == HSetKind::Discrete)
     raise(7399, "HERest: tied-mixture and discrete HMM sets are not supported");
   flat_.dim = hs.opts.vec_size;
+  if (hs.input_xform) flat_.input_log_det = hs.input_xform->xform.log_det;
   flat_.swidth = hs.opts.swidth;
   flat_.soffset.assign(flat_.swidth.size(), 0);
   for (size_t s = 1; s < flat_.swidth.size(); ++s)

@@ -84,6 +84,9 @@ struct FlatSet {
   std::vector<double> mean;      // the Gaussians' means, contiguous (accumulation)
   std::vector<float> gconst;     // per Gaussian
   std::vector<FlatVec> mean_vecs, var_vecs;
+  // The <LOGDET> of the set's input transform (0 without one): HTK adds
+  // half of it per frame to the likelihoods it reports (HFB, HERest).
+  float input_log_det = 0.0f;
   int n_streams() const { return static_cast<int>(swidth.size()); }
   int n_gauss() const { return static_cast<int>(gauss_mean.size()); }
   const FlatStream& stream(int state, int s) const {

@@ -302,12 +302,14 @@ bool ForwardBackward::run(const std::vector<int>& models, const float* obs,
     if (thresh > prune_.limit || prune_.inc == 0.0) return fail(" No path found in beta pass\n");
     if (rep.tracing(1)) rep.printf("Retrying Beta pass at %5.1f\n", thresh);
   }
-  if (rep.tracing(1)) rep.printf(" Utterance prob per frame = %e\n", pr_ / T);
+  if (rep.tracing(1))
+    rep.printf(" Utterance prob per frame = %e\n", pr_ / T + 0.5 * set_.input_log_det);
 
   acc.clear();
   forward(acc, rep);
   for (int q = 1; q <= Q; ++q) acc.add_example(seq_[q]);
   acc.log_prob = pr_;
+  acc.jacobian = T * 0.5 * set_.input_log_det;
   acc.frames = T;
   return true;
 }

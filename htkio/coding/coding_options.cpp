@@ -41,7 +41,6 @@ CodingOptions CodingOptions::from_config(const Config& cfg) {
   reject("ADDDITHER", cfg.float_or(m, "ADDDITHER", 0.0) != 0.0);
   reject("V1COMPAT", cfg.bool_or(m, "V1COMPAT", false));
   reject("USESILDET", cfg.bool_or(m, "USESILDET", false));
-  reject("MATTRANFN", cfg.get_string(m, "MATTRANFN").has_value());
   return o;
 }
 

@@ -48,7 +48,8 @@ struct CodingOptions {
 
   // Reads the variables (module HPARM). Settings HTK has and we do not
   // implement are errors rather than silently different output: ADDDITHER,
-  // V1COMPAT, USESILDET, MATTRANFN (HtkError 6371).
+  // V1COMPAT, USESILDET (HtkError 6371). MATTRANFN is the front end's
+  // (feature_xform.h), applied after coding.
   static CodingOptions from_config(const Config& cfg);
 
   // HTK's ValidCodeParms for coding a source of sample_period (100 ns) into

@@ -225,28 +225,31 @@ ParmSource read_parm_source(const std::string& file, const Config& cfg) {
 }
 
 Observations source_table(const ParmSource& src, ParmKind tgt, const Config& cfg,
-                          Reporter* rep) {
+                          Reporter* rep, const FeatureXForm* xf) {
   if (base_kind(src.obs.kind) != WAVEFORM || base_kind(tgt) == WAVEFORM)
-    return convert_table(src.obs, tgt, cfg, src.name);
-  return convert_table(code_waveform(src, tgt, cfg, rep), tgt, cfg, src.name);
+    return convert_table(src.obs, tgt, cfg, src.name, xf);
+  return convert_table(code_waveform(src, tgt, cfg, rep), tgt, cfg, src.name, xf);
 }
 
 Observations source_observations(const ParmSource& src, ParmKind tgt, const Config& cfg,
-                                 Reporter* rep) {
-  return without_null_energy(source_table(src, tgt, cfg, rep));
+                                 Reporter* rep, const FeatureXForm* xf) {
+  return without_null_energy(source_table(src, tgt, cfg, rep, xf));
 }
 
-Observations read_observations(const std::string& file, const Config& cfg) {
+Observations read_observations(const std::string& file, const Config& cfg,
+                               const FeatureXForm* xf) {
   ParmSource src = read_parm_source(file, cfg);
   ParmKind tgt = target_kind(src.file_kind, cfg);
-  if (tgt == src.obs.kind) return std::move(src.obs);  // nothing to convert: no copy
-  return source_observations(src, tgt, cfg);
+  if (tgt == src.obs.kind && !xf) return std::move(src.obs);  // nothing to convert: no copy
+  return source_observations(src, tgt, cfg, nullptr, xf);
 }
 
 Observations read_observations(const std::string& file, const Config& cfg, int code,
-                               const char* function) {
+                               const char* function, const FeatureXForm* xf) {
   try {
-    return read_observations(file, cfg);
+    return read_observations(file, cfg, xf);
+  } catch (HtkFatalError&) {
+    throw;
   } catch (HtkError& e) {
     if (is_buffer_open_failure(e)) add_buffer_frames(e);
     e.wrap(code, strf("%s: Config parameters invalid", function));

@@ -18,6 +18,8 @@
 
 namespace ghtk {
 
+struct FeatureXForm;  // feature_xform.h
+
 using FrameMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct Observations {
@@ -85,13 +87,15 @@ ParmKind target_kind(ParmKind src, const Config& cfg);
 // (DELTAWINDOW, ACCWINDOW, THIRDWINDOW, SIMPLEDIFFS), zero-means the statics
 // for _Z, drops the static energy for _N. src.kind must not have _C/_K.
 // Throws 6322 when the conversion is not possible; name is used in messages.
+// An input transform `xf` (feature_xform.h) is applied where HParm applies
+// it: to the statics before the qualifiers, or to the final vectors.
 Observations convert_observations(const Observations& src, ParmKind target, const Config& cfg,
-                                  const std::string& name);
+                                  const std::string& name, const FeatureXForm* xf = nullptr);
 // The same conversion without the _N step: the table HParm holds, whose
 // rows still contain the static energy (kind keeps _N). HList splits these
 // rows into streams.
 Observations convert_table(const Observations& src, ParmKind target, const Config& cfg,
-                           const std::string& name);
+                           const std::string& name, const FeatureXForm* xf = nullptr);
 // A table without the column _N suppresses: the observations.
 Observations without_null_energy(Observations table);
 // Column of a table row that _N suppresses (-1 if none).
@@ -102,20 +106,22 @@ int null_energy_column(ParmKind kind, int table_dim);
 // convert_table. source_observations drops the _N energy as well. HTK's
 // coding warnings go to rep when given.
 Observations source_table(const ParmSource& src, ParmKind target, const Config& cfg,
-                          Reporter* rep = nullptr);
+                          Reporter* rep = nullptr, const FeatureXForm* xf = nullptr);
 Observations source_observations(const ParmSource& src, ParmKind target, const Config& cfg,
-                                 Reporter* rep = nullptr);
+                                 Reporter* rep = nullptr, const FeatureXForm* xf = nullptr);
 
 // Reads a parameter file as HParm does for a tool: read_parm_source then
 // conversion to target_kind() (waveforms coded on the fly). Also accepts
 // SOURCEFORMAT = CSV (see csv_import.h).
-Observations read_observations(const std::string& file, const Config& cfg);
+Observations read_observations(const std::string& file, const Config& cfg,
+                               const FeatureXForm* xf = nullptr);
 // The same for a tool that reports a file it cannot read as HTK's tools
 // report their buffer failing: the buffer's frames (for a file that cannot
 // be opened), then the tool's own (code, "Function: Config parameters
 // invalid", e.g. HVite's 3250 "ProcessFile").
+// An HtkFatalError (the input transform's checks) is passed on unframed.
 Observations read_observations(const std::string& file, const Config& cfg, int code,
-                               const char* function);
+                               const char* function, const FeatureXForm* xf = nullptr);
 
 // Writes as HCopy does: SAVECOMPRESSED, SAVEWITHCRC (default T),
 // NATURALWRITEORDER; obs is already in the target kind (_N is not written,

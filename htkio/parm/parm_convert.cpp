@@ -7,6 +7,7 @@
 
 #include "htkio/base/error.h"
 #include "htkio/base/strings.h"
+#include "htkio/parm/feature_xform.h"
 #include "htkio/parm/parm.h"
 #include "htkio/parm/parm_layout.h"
 #include "htkio/parm/parm_xform.h"
@@ -73,6 +74,16 @@ void zero_mean(FrameMatrix& m, int d) {
   }
 }
 
+// A pre-qualifier transform: the statics mapped, in a table as wide as the
+// vectors it will make once the qualifiers are added.
+FrameMatrix statics_transformed(const FeatureXForm& xf, const FrameMatrix& m, int n_used,
+                                ParmKind tgt) {
+  FrameMatrix out(m.rows(), xf.output_size(tgt));
+  out.setZero();
+  out.leftCols(xf.rows) = apply_feature_xform(xf, m, n_used);
+  return out;
+}
+
 int window(const Config& cfg, const char* name, const std::string& file) {
   long w = cfg.int_or("HPARM", name, 2);
   if (w < 1 || w > 1000)
@@ -83,7 +94,7 @@ int window(const Config& cfg, const char* name, const std::string& file) {
 }  // namespace
 
 Observations convert_table(const Observations& src, ParmKind tgt, const Config& cfg,
-                           const std::string& name) {
+                           const std::string& name, const FeatureXForm* xf) {
   ParmKind cur = src.kind;
   if (!valid_conversion(cur, tgt))
     raise(6322, strf("FillTabFromParm: cannot convert %s to %s in File %s",
@@ -96,7 +107,7 @@ Observations convert_table(const Observations& src, ParmKind tgt, const Config& 
   out.kind = tgt;
   out.sample_period = src.sample_period;
   // Same kind (ignoring _N): the frames are used as stored.
-  if ((cur & ~HASNULLE) == (tgt & ~HASNULLE)) {
+  if ((cur & ~HASNULLE) == (tgt & ~HASNULLE) && !xf) {
     out.data = src.data;
     return out;
   }
@@ -141,25 +152,31 @@ Observations convert_table(const Observations& src, ParmKind tgt, const Config& 
   FrameMatrix m(n, tgt_used);
   m.setZero();
   const int n_keep = static_cast<int>(keep.size());
+  int n_cvrt = std::min(n_keep, tgt_used);  // columns the conversion gives
   if (stat_x) {
-    StaticTransform xf(cur, tgt, num_ceps,
+    StaticTransform sx(cur, tgt, num_ceps,
                        static_cast<int>(cfg.int_or("HPARM", "CEPLIFTER", 22)));
     const Spans cs = find_spans(cur, n_keep);
     const int d = cs.s[1] - cs.s[0] + 1;
     std::vector<float> row(std::max(n_keep, tgt_used));
     for (int r = 0; r < n; ++r) {
       for (int j = 0; j < n_keep; ++j) row[j] = src.data(r, keep[j]);
-      const int used = xf.apply(row.data(), d, n_keep);
-      for (int j = 0; j < std::min(used, tgt_used); ++j) m(r, j) = row[j];
+      const int used = sx.apply(row.data(), d, n_keep);
+      n_cvrt = std::min(used, tgt_used);
+      for (int j = 0; j < n_cvrt; ++j) m(r, j) = row[j];
     }
   } else {
-    const int kept = std::min(n_keep, tgt_used);
     for (int r = 0; r < n; ++r)
-      for (int j = 0; j < kept; ++j) m(r, j) = src.data(r, keep[j]);
+      for (int j = 0; j < n_cvrt; ++j) m(r, j) = src.data(r, keep[j]);
   }
+  if (stat_x) cur = (cur & ~BASEMASK) | base_kind(tgt);
 
-  // AddQualifiers on the table.
-  const Spans ts = find_spans(tgt, tgt_used);
+  // AddQualifiers on the table, with an input transform of the statics
+  // first or of the final vectors last.
+  if (xf) check_xform_source(*xf, cur);
+  const bool pre_xform = xf && xf->pre_qual;
+  if (pre_xform) m = statics_transformed(*xf, m, n_cvrt, tgt);
+  const Spans ts = find_spans(tgt, pre_xform ? xf->output_size(tgt) : tgt_used);
   const bool simple = cfg.bool_or("HPARM", "SIMPLEDIFFS", false);
   if (has(tgt, HASDELTA) && !has(cur, HASDELTA)) {
     add_regression(m, std::max(ts.s[0], 0), ts.s[4], ts.s[5] - ts.s[4] + 1,
@@ -179,7 +196,15 @@ Observations convert_table(const Observations& src, ParmKind tgt, const Config& 
   if (has(tgt, HASZEROM) && !has(cur, HASZEROM)) {
     int d = ts.s[1] - ts.s[0] + 1;
     if (has(tgt, HASZEROC) && !has(cur, HASNULLE)) ++d;
+    // Transformed statics: HTK no longer knows where they are and takes
+    // the energy as well.
+    if (pre_xform && has(tgt, HASENERGY) && !has(cur, HASNULLE)) ++d;
     zero_mean(m, d);
+    cur |= HASZEROM;
+  }
+  if (xf && !xf->pre_qual) {
+    check_xform_final(*xf, cur);
+    m = apply_feature_xform(*xf, m, static_cast<int>(m.cols()));
   }
   out.data = std::move(m);
   return out;
@@ -191,8 +216,8 @@ int null_energy_column(ParmKind kind, int table_dim) {
 }
 
 Observations convert_observations(const Observations& src, ParmKind tgt, const Config& cfg,
-                                  const std::string& name) {
-  return without_null_energy(convert_table(src, tgt, cfg, name));
+                                  const std::string& name, const FeatureXForm* xf) {
+  return without_null_energy(convert_table(src, tgt, cfg, name, xf));
 }
 
 Observations without_null_energy(Observations t) {

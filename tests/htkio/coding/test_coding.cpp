@@ -193,8 +193,7 @@ TEST(CodingOptions, ReadsTheConfigAndRejectsWhatIsNotImplemented) {
   EXPECT_FALSE(o.normalise_energy);
   EXPECT_DOUBLE_EQ(o.cep_scale, 2.0);
   EXPECT_EQ(o.num_ceps, 12);
-  for (const char* bad : {"ADDDITHER = 0.5\n", "V1COMPAT = T\n", "USESILDET = T\n",
-                          "MATTRANFN = m.txt\n"}) {
+  for (const char* bad : {"ADDDITHER = 0.5\n", "V1COMPAT = T\n", "USESILDET = T\n"}) {
     const HtkError e = expect_htk_error([&] { options(bad); });
     EXPECT_EQ(e.code(), 6371) << bad;
   }
