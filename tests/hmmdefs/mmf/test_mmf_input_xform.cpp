@@ -85,4 +85,40 @@ TEST(MmfInputXForm, SyntaxErrorsNameTheExpectedSymbol) {
   }
 }
 
+// MATTRANFN's file (LoadInputXForm with no model set): the transform with
+// or without its ~j header, named after the file; a bad header is HTK's
+// pair of 999 errors, fatal.
+TEST(MmfInputXForm, StandaloneTransformFiles) {
+  const std::string body =
+      "<MMFIDMASK> * <USER> <PREQUAL>\n<LINXFORM><VECSIZE> 1\n<BLOCKINFO> 1 1\n<BLOCK> 1\n"
+      "<XFORM> 1 2\n0.5 2\n";
+  for (const std::string& text : {body, "~j \"t.xf\"\n" + body}) {
+    HmmSet hs;
+    MmfSource src("d/t.xf", text, false);
+    const InputXFormPtr x = MmfParser(hs, src, nullptr).load_standalone_xform("t.xf");
+    ASSERT_TRUE(x);
+    EXPECT_EQ(x->macro, "t.xf");
+    EXPECT_TRUE(x->pre_qual);
+    EXPECT_EQ(x->xform.blocks.at(0).m, (std::vector<float>{0.5f, 2.0f}));
+  }
+  const std::pair<std::string, std::string> bad[] = {
+      {"~b \"t.xf\"\n" + body, "Only Input Transform can be specified with no model set d/t.xf"},
+      {"~j \"u\"\n" + body, "Inconsistent macro names  t.xf and u in file d/t.xf"},
+      {"~j ", "Input XForm macro name expected in macro file d/t.xf"},
+  };
+  for (const auto& [text, message] : bad) {
+    auto load = [&] {
+      HmmSet hs;
+      MmfSource src("d/t.xf", text, false);
+      MmfParser(hs, src, nullptr).load_standalone_xform("t.xf");
+    };
+    EXPECT_THROW(load(), HtkFatalError) << text;
+    const HtkError e = ghtk::test::expect_htk_error(load);
+    ASSERT_EQ(e.frames().size(), 2u) << text;
+    EXPECT_EQ(e.frames()[0].code, 999);
+    EXPECT_EQ(e.frames()[0].text, "LoadInputXForm: " + message);
+    EXPECT_EQ(e.frames()[1].text, "Cannot correctly load input transform from file d/t.xf");
+  }
+}
+
 }  // namespace
