@@ -30,7 +30,7 @@ void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
   const std::string script = read_source_file(job.script_file, 2610, "DoEdit: Can't open file");
   HmmSet hs;
   hs.allow_tee = true;  // HTK loads these sets with tee models allowed
-  load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext}, mcfg, 2628, r);
+  load_tool_hmm_set(hs, {job.mmf_files, job.hmm_list, job.hmm_dir, job.hmm_ext, &cfg}, mcfg, 2628, r);
   if (r.trace() != 0) print_loaded(hs, r);
   EditSettings es;
   es.use_leaf_stats = cfg.bool_or("HHED", "USELEAFSTATS", true);

@@ -19,7 +19,7 @@ struct ToolHmmSource {
   std::string hmm_list;
   std::string hmm_dir, hmm_ext;        // -d, -x
   // The front end's configuration: its MATTRANFN meets the set's own
-  // transform (adopt_config_xform). Null for HHEd.
+  // transform (adopt_config_xform).
   const Config* config = nullptr;
 };
 
