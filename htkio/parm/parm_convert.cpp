@@ -1,8 +1,9 @@
 // Conversion of decoded parameter frames to a target kind, as HParm does
 // when it loads a file as a table: DelQualifiers per frame, then
 // AddQualifiers over the whole table (regression deltas with the first and
-// last frames repeated at the edges, _Z mean removal), then _N energy
-// suppression when the observation is extracted.
+// last frames repeated at the edges, _Z mean removal, an input transform
+// before or after them), then _N energy suppression when the observation
+// is extracted.
 #include <algorithm>
 
 #include "htkio/base/error.h"
