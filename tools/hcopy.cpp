@@ -7,6 +7,7 @@
 #include "htkio/parm/extname.h"
 #include "htkio/parm/parm_vq.h"
 #include "htkio/parm/waveform_source.h"
+#include "tools/tool_hmm_set.h"
 
 namespace ghtk {
 namespace {
@@ -92,7 +93,7 @@ Observations chop_observations(const Observations& obs, double& start, double& e
 }
 
 Copier::Copier(const CopyOptions& opt, const Config& cfg, Reporter& rep)
-    : opt_(opt), cfg_(cfg), rep_(rep) {
+    : opt_(opt), cfg_(cfg), rep_(rep), xform_(observation_xform(cfg)) {
   if (!opt_.source_format.empty()) cfg_.set("HPARM", "SOURCEFORMAT", opt_.source_format);
   codebook_ = load_tool_codebook(cfg_, 1000, "HCopy");
   save_as_vq_ = cfg_.bool_or("HCOPY", "SAVEASVQ", false);
@@ -209,7 +210,7 @@ void Copier::open_source(CopyGroup& g, size_t i, double& offset, Reporter& rep) 
     obs = std::move(in.obs);
     obs.data = obs.data.array().round().max(-32768.0f).min(32767.0f);
   } else {
-    obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_, &rep);
+    obs = source_observations(in, target_kind(in.file_kind, cfg_), cfg_, &rep, xform_ptr(xform_));
   }
   if (!first) {
     if (obs.sample_period != g.out.sample_period)
