@@ -165,6 +165,9 @@ void run_herest(const HERestJob& job, const Config& cfg, Reporter& r) {
   if (uf.xform && job.parallel == 0) raise(999, "HERest: -u a cannot merge accumulators (-p 0)");
   if (job.adapt.use_input_xform && !uf.xform)
     raise(999, "HERest: input transforms (-a) are supported only with -u a");
+  // Not measured against HTK: a set's own input transform under adaptation.
+  if (uf.xform && hs.input_xform)
+    raise(999, "HERest: -u a on a model set with an input transform (<INPUTXFORM>) is not supported");
   EmbeddedTrainer trainer(hs, job.train, r);
   print_header(job, hs, trainer, r);
   if (uf.xform) {

@@ -217,4 +217,21 @@ TEST(HERestAdaptErrors, TransformDirectoryAsTheLastOption) {
                "err_lastJ");
 }
 
+// Beyond what was measured against HTK: refused, not run differently.
+TEST(HERestAdaptErrors, ModelSetWithAnInputTransformIsRefused) {
+  std::string xf = "~j \"id39\"\n <MMFIDMASK> *\n <MFCC_0_D_A>\n <LINXFORM> <VECSIZE> 39\n <BLOCKINFO> 1 39\n"
+                   " <BLOCK> 1\n <XFORM> 39 39\n";
+  for (int r = 0; r < 39; ++r)
+    for (int c = 0; c < 39; ++c) xf += c == r ? " 1.0" : " 0.0";
+  TempDir dir;
+  std::filesystem::copy(gold("in"), dir.path(), std::filesystem::copy_options::recursive);
+  spit(dir / "id39", xf + "\n");
+  spit(dir / "config.xf", "MATTRANFN = id39\n");
+  run("mkdir -p out", dir.path());
+  const RunResult r = run(tool("HERest") + " -C config.xf " + adapt_args("config.global", "mllr"), dir.path());
+  EXPECT_EQ(r.status, 999 % 256) << r.err;
+  EXPECT_NE(r.err.find("-u a on a model set with an input transform"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir / "out"));
+}
+
 }  // namespace
