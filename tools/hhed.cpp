@@ -36,6 +36,7 @@ void run_hhed(const HHEdJob& job, const Config& cfg, Reporter& r) {
   es.use_leaf_stats = cfg.bool_or("HHED", "USELEAFSTATS", true);
   es.apply_var_floor = cfg.bool_or("HHED", "APPLYVFLOOR", true);
   es.mmf_id_mask = cfg.string_or("HHED", "MMFIDMASK", "*");
+  es.tied_mix_name = cfg.string_or("HHED", "TIEDMIXNAME", "TM");
   es.out_dir = job.out_dir;
   HmmEditor ed(hs, r, es);
   ed.run_script(script, job.script_file);

@@ -120,6 +120,7 @@ void HmmEditor::run_command(const std::string& cmd, const std::string& last, con
   else if (cmd == "SH") show();
   else if (cmd == "RN") hs_.opts.hmm_set_id = read_string("RN Rename the HMM Set identifier");
   else if (cmd == "JO") join_size();
+  else if (cmd == "HK") set_hset_kind();
   else if (cmd == "MD") mix_down_cmd();
   else if (cmd == "PS") power_size_cmd();
   else if (cmd == "FA") floor_average();

@@ -28,6 +28,8 @@
 //   TR n                 set the trace level
 //   SH                   show the set's macros
 //   JO size floor        pool size and weight floor for TI of pdfs
+//   HK kind              set the set's kind (PLAINHS/SHAREDHS -> TIEDHS
+//                        converts; others HtkError 2640 as HTK)
 //   MD n {items}         merge mixtures down to n components
 //   PS avg power [its]   mixture sizes from the state occupations
 //   FA scale             variance floors from the average variances
@@ -58,6 +60,7 @@ struct EditSettings {
   bool apply_var_floor = true;  // HHED: APPLYVFLOOR
   std::string mmf_id_mask = "*";  // HHED: MMFIDMASK (RC's base classes)
   std::string out_dir;          // -M: where RC writes its files
+  std::string tied_mix_name = "TM";  // HHED: TIEDMIXNAME (HK's pool names)
 };
 
 class HmmEditor {
@@ -100,6 +103,7 @@ class HmmEditor {
   void show();
   void purge_macros();
   void join_size();
+  void set_hset_kind();
   void mix_down_cmd();
   void power_size_cmd();
   void floor_average();

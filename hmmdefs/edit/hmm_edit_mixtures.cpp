@@ -1,7 +1,9 @@
 // HmmEditor's commands on mixtures, variance floors and regression trees:
-// JO, MD, PS, FA, FV, RC, RP, PR (the engines: mixture_join, mix_down,
+// JO, HK, MD, PS, FA, FV, RC, RP, PR (the engines: mixture_join, mix_down,
 // power_size, variance_floor, regression_tree).
+#include <algorithm>
 #include <cctype>
+#include <iterator>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "hmmdefs/edit/mix_down.h"
 #include "hmmdefs/edit/power_size.h"
 #include "hmmdefs/edit/regression_tree.h"
+#include "hmmdefs/edit/tied_conversion.h"
 #include "hmmdefs/edit/variance_floor.h"
 #include "hmmdefs/model/itemlist.h"
 #include "htkio/base/error.h"
@@ -24,6 +27,7 @@ namespace {
 
 constexpr double kFloatMax = 3.40282347e38;  // HTK's FLOAT_MAX
 constexpr int kIntMax = 2147483647;
+constexpr int kTraceSizes = 0x0080;  // HTK's T_SIZ
 
 // HTK's MakeFN(fn, dir, ext): fn's base name without extension, in dir
 // (fn's own directory when dir is ""), with extension ext.
@@ -49,6 +53,27 @@ void HmmEditor::join_size() {
   join_.floor = static_cast<float>(read_float("JoinFloor", 0.0, kFloatMax));
   if (rep_.tracing(T_BID))
     rep_.printf("\nJO %d %.2f\n Set size and floor for pdf tying\n", join_.size, join_.floor);
+}
+
+// HK kind: HTK's SetHSetKindCommand; only continuous -> tied converts.
+void HmmEditor::set_hset_kind() {
+  const std::string k = read_string("HK HMMSet kind");
+  if (rep_.tracing(T_BID)) rep_.printf("\nHK %s\n Set HMMSet kind of currently loaded HMM set\n", k.c_str());
+  static const std::pair<const char*, HSetKind> kinds[] = {
+      {"PLAINHS", HSetKind::Plain}, {"SHAREDHS", HSetKind::Shared},
+      {"TIEDHS", HSetKind::Tied}, {"DISCRETEHS", HSetKind::Discrete}};
+  const auto* it = std::find_if(std::begin(kinds), std::end(kinds), [&](const auto& p) { return k == p.first; });
+  if (it == std::end(kinds)) raise(2632, "SetHSetKindCommand: Unknown HMMSet kind " + k);
+  const HSetKind to = it->second;
+  if (hs_.kind == to) return;
+  const bool continuous = hs_.kind == HSetKind::Plain || hs_.kind == HSetKind::Shared;
+  int rebuilt = 0;
+  if (continuous && to == HSetKind::Tied)
+    rebuilt = convert_to_tied(hs_, settings_.tied_mix_name, join_.floor);
+  else if (!(hs_.kind == HSetKind::Plain && to == HSetKind::Shared))
+    raise(2640, "SetHSetKindCommand: conversion to " + k + " not implemented");
+  hs_.kind = to;
+  if (rep_.tracing(T_BID | kTraceSizes)) rep_.printf(" HK: Rebuilt %d streams\n", rebuilt);
 }
 
 // MD n {items}: HTK's MixDownCommand.

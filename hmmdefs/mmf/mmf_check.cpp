@@ -13,6 +13,7 @@ namespace {
 
 struct Checker {
   const HmmOptions& opts;
+  bool tied;   // the pools' Gaussians are checked once, as HTK's CheckTMRecs
   std::unordered_set<const void*> seen;
 
   void mix(const std::string& name, MixPdf& mp, int state, int stream, int m) {
@@ -50,10 +51,11 @@ struct Checker {
 
   void stream(const std::string& name, StreamElem& se, int state, int s) {
     double sum = 0.0;
+    for (short d : se.dprob) sum += std::exp(static_cast<float>(d) / DLOGSCALE);
     for (int m = 0; m < se.num_mix(); ++m) {
       MixtureElem& me = se.mix[m];
       sum += me.weight;
-      if (me.weight > MINMIX && seen.insert(me.pdf.get()).second) mix(name, *me.pdf, state, s, m + 1);
+      if (me.weight > MINMIX && !tied && seen.insert(me.pdf.get()).second) mix(name, *me.pdf, state, s, m + 1);
     }
     if (!(sum >= 0.99 && sum <= 1.01))  // also catches NaN
       raise(7031, strf("CheckStream: %s: Mix weights sum %e for stream %d, state %d", name.c_str(), sum, s, state));
@@ -65,7 +67,7 @@ struct Checker {
       raise(7030, strf("CheckState: %s: state %d has %d streams, the set has %d", name.c_str(), i,
                        static_cast<int>(si.streams.size()), nstreams));
     for (int s = 1; s <= nstreams; ++s) {
-      if (si.streams[s - 1].mix.empty())
+      if (si.streams[s - 1].num_components() == 0)
         raise(7030, strf("CheckState: %s: Stream %d missing in state %d", name.c_str(), s, i));
       stream(name, si.streams[s - 1], i, s);
     }
@@ -83,6 +85,22 @@ struct Checker {
   }
 };
 
+void check_tied_pools(const HmmSet& hs, Checker& c) {
+  for (int s = 1; s <= hs.opts.num_streams(); ++s) {
+    if (static_cast<size_t>(s) > hs.tied_pools.size() || hs.tied_pools[s - 1].name.empty())
+      raise(7030, strf("CheckTMRecs: no mix id set in stream %d", s));
+    const TiedPool& pool = hs.tied_pools[s - 1];
+    for (size_t m = 0; m < pool.mixes.size(); ++m) c.mix("TMRec", *pool.mixes[m], 0, s, static_cast<int>(m) + 1);
+  }
+}
+
+// A discrete stream is one VQ symbol unless the data carry the vectors (_V).
+void check_discrete(const HmmOptions& o) {
+  for (int s = 1; s <= o.num_streams(); ++s)
+    if (o.swidth[s - 1] != 1 && !(o.parm_kind & HASVQ))
+      raise(7030, strf("CheckDiscrete: stream width not equal to 1 in discrete stream %d ", s));
+}
+
 }  // namespace
 
 void check_hmm_set(HmmSet& hs) {
@@ -90,8 +108,10 @@ void check_hmm_set(HmmSet& hs) {
   for (int w : hs.opts.swidth) sum += w;
   if (sum != hs.opts.vec_size)
     raise(7030, strf("CheckHSet: stream widths add up to %d, vector size is %d", sum, hs.opts.vec_size));
-  Checker c{hs.opts, {}};
+  Checker c{hs.opts, hs.kind == HSetKind::Tied, {}};
   for (HmmDef* h : hs.physical_hmms()) c.hmm(*h);
+  if (hs.kind == HSetKind::Tied) check_tied_pools(hs, c);
+  if (hs.kind == HSetKind::Discrete) check_discrete(hs.opts);
   // Variance macros no Gaussian uses (the varFloorN floors) are read on
   // trust by HTK; a negative or non-numeric one is a damaged file. (Zero is
   // a valid floor: a dimension without variance.)

@@ -60,6 +60,10 @@ class MmfSource {
   bool read_int(int& v, bool binary);  // 4 bytes in binary (transforms)
   bool read_float(float& v, bool binary);
   bool read_floats(float* v, int n, bool binary);
+  // One raw character (-1 at the end) and putting it back: the run-length
+  // forms of <TMix> and <DProb> ("w*n", binary repeat bytes).
+  int read_char() { return get(); }
+  void unread_char() { unget(); }
   // False if the rest of the file is too short to hold n numbers, so that
   // a corrupt size cannot make us allocate gigabytes.
   bool can_hold(size_t n, bool binary) const {

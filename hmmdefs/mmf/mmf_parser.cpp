@@ -263,9 +263,17 @@ void MmfParser::get_stream(StateInfo& si, const std::vector<short>& nmix) {
     if (s < 1 || s > nstreams) src_.error("Stream Index out of range");
     next();
   }
-  if (tok_.sym == Sym::TMix || tok_.sym == Sym::DProb)
-    src_.error("GetStream: tied-mixture and discrete HMMs are not supported");
   StreamElem& se = si.streams[s - 1];
+  if (tok_.sym == Sym::TMix) {
+    set_kind(HSetKind::Tied, "TIEDHS");
+    get_tied_mixtures(se, s, nmix[s - 1]);
+    return;
+  }
+  if (tok_.sym == Sym::DProb) {
+    set_kind(HSetKind::Discrete, "DISCRETEHS");
+    get_discrete_weights(se, nmix[s - 1]);
+    return;
+  }
   se.mix.assign(nmix[s - 1], MixtureElem{});
   get_mixture(se);
   while (tok_.sym == Sym::Mixture) get_mixture(se);

@@ -38,6 +38,12 @@ class MmfParser {
   void get_stream(StateInfo& si, const std::vector<short>& nmix);
   void get_mixture(StreamElem& se);
   MixPdfPtr get_mix_pdf();
+  // <TMix> and <DProb> streams (mmf_parser_tied.cpp).
+  void set_kind(HSetKind k, const char* kind_name);
+  void get_tied_mixtures(StreamElem& se, int s, int m);
+  void get_tied_weights(StreamElem& se);
+  void get_discrete_weights(StreamElem& se, int m);
+  bool read_repeat(short& rep, bool binary);
   VecPtr get_vector(Sym keyword, char macro_type, const char* what);
   TriMatPtr get_covar();
   TransPtr get_trans_mat();

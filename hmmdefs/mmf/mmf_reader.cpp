@@ -60,7 +60,7 @@ std::string model_file_name(const std::string& dir, const std::string& name, con
 // Sets the global covariance kind when every Gaussian has the same one
 // (HTK SetCovKindUsage).
 void set_cov_kind_usage(HmmSet& hs) {
-  if (hs.opts.cov_kind != CovKind::Null) return;
+  if (hs.opts.cov_kind != CovKind::Null || hs.kind == HSetKind::Discrete) return;
   std::set<CovKind> kinds;
   for (HmmDef* hmm : hs.physical_hmms())
     for (auto& s : hmm->states)
@@ -89,7 +89,7 @@ void load_all(HmmSet& hs, const std::string& hmm_dir, const std::string& hmm_ext
     MmfParser(hs, src, rep).load_model_file(*m->hmm);
   }
   for (MacroEntry* m : hs.table_order())
-    if (m->type == 's' || m->type == 'm') hs.kind = HSetKind::Shared;
+    if ((m->type == 's' || m->type == 'm') && hs.kind == HSetKind::Plain) hs.kind = HSetKind::Shared;
   if (cfg.check) {
     try {
       check_hmm_set(hs);

@@ -88,6 +88,8 @@ class Writer {
   void mix_pdf(const MixPdf& mp, bool in_macro);
   void state(const StateInfo& si, bool in_macro);
   void trans(const TransMat& t, bool in_macro);
+  void tied_weights(const std::string& pool, const StreamElem& st);
+  void discrete_weights(const std::vector<short>& d);
   void hmm(const HmmDef& h);
   void lin_xform(const LinXForm& xf);
   void input_xform(const InputXForm& xf, bool in_macro);
@@ -216,10 +218,10 @@ void Writer::state(const StateInfo& si, bool in_macro) {
   if (!header('s', si.macro, in_macro)) return;
   int nstreams = static_cast<int>(si.streams.size());
   bool need_nm = false;
-  for (const auto& st : si.streams) need_nm = need_nm || st.num_mix() > 1;
+  for (const auto& st : si.streams) need_nm = need_nm || st.num_components() > 1;
   if (need_nm) {
     sym(Sym::NumMixes);
-    for (const auto& st : si.streams) num(static_cast<short>(st.num_mix()));
+    for (const auto& st : si.streams) num(static_cast<short>(st.num_components()));
     nl();
   }
   if (si.weights) vec('w', Sym::SWeights, *si.weights, false);
@@ -230,6 +232,14 @@ void Writer::state(const StateInfo& si, bool in_macro) {
       nl();
     }
     const StreamElem& st = si.streams[s];
+    if (hs_.kind == HSetKind::Tied) {
+      tied_weights(hs_.tied_pools[s].name, st);
+      continue;
+    }
+    if (hs_.kind == HSetKind::Discrete) {
+      discrete_weights(st.dprob);
+      continue;
+    }
     for (int m = 0; m < st.num_mix(); ++m) {
       const MixtureElem& me = st.mix[m];
       if (!(me.weight > MINMIX)) continue;  // HTK drops unused components
@@ -243,6 +253,61 @@ void Writer::state(const StateInfo& si, bool in_macro) {
     }
   }
   if (hs_.opts.dur_kind != DurKind::Null && si.dur) vec('d', Sym::Duration, *si.dur, false);
+}
+
+// Runs of equal values (at most 256) as one value and a repeat count.
+template <typename T>
+static std::vector<std::pair<T, int>> runs_of(const std::vector<T>& v) {
+  std::vector<std::pair<T, int>> r;
+  for (const T& x : v) {
+    if (!r.empty() && r.back().first == x && r.back().second < 256)
+      ++r.back().second;
+    else
+      r.emplace_back(x, 1);
+  }
+  return r;
+}
+
+// <TMix> NAME and the weights on one text line, "w*n" for runs; binary
+// runs as w - 2 and a count byte.
+void Writer::tied_weights(const std::string& pool, const StreamElem& st) {
+  sym(Sym::TMix);
+  out += " " + rewrite_string(pool, '"');
+  nl();
+  std::vector<float> w;
+  for (const MixtureElem& me : st.mix) w.push_back(me.weight);
+  for (const auto& [x, n] : runs_of(w)) {
+    if (bin_ && n > 1) {
+      num(static_cast<float>(x - 2.0f));
+      out += static_cast<char>(n);  // a run of 256 writes 0, as HTK's fputc
+      continue;
+    }
+    num(x);
+    if (n > 1) out += strf("*%d", n);
+  }
+  nl();
+}
+
+// <DProb>: nine values a text line, "d*n" for runs; binary runs with the
+// short's top bit set and a count byte.
+void Writer::discrete_weights(const std::vector<short>& d) {
+  sym(Sym::DProb);
+  nl();
+  int on_line = 0;
+  for (const auto& [x, n] : runs_of(d)) {
+    if (bin_) {
+      num(static_cast<short>(n > 1 ? (x | 0100000) : x));
+      if (n > 1) out += static_cast<char>(n);
+      continue;
+    }
+    out += strf(" %d", x);
+    if (n > 1) out += strf("*%d", n);
+    if (++on_line > 8) {
+      out += '\n';
+      on_line = 0;
+    }
+  }
+  if (!bin_ && on_line > 0) out += '\n';
 }
 
 void Writer::trans(const TransMat& t, bool in_macro) {

@@ -32,9 +32,14 @@ constexpr double TPI = 6.28318530717959;       // 2*pi as HTK writes it
 
 enum class CovKind : uint8_t { Diag, InvDiag, Full, XForm, LLT, Null };  // HTK's order
 enum class DurKind : uint8_t { Null, Poisson, Gamma, Rel, Gen };
-// Plain: no shared ~m/~s; Shared: some; Tied/Discrete are recognised only
-// to be rejected (continuous-density systems are supported).
+// Plain: no shared ~m/~s; Shared: some; Tied: <TMix> streams over one pool
+// of ~m macros per stream; Discrete: <DProb> streams over VQ symbols.
 enum class HSetKind : uint8_t { Plain, Shared, Tied, Discrete };
+
+// Discrete probabilities are stored as HTK stores them: shorts
+// DLOGSCALE * log(p), DLOGZERO for p = 0 (HModel.h).
+constexpr double DLOGSCALE = -2371.8;
+constexpr short DLOGZERO = 32767;
 
 // A parameter vector: mean (~u), variance (~v), stream weights (~w) or
 // duration (~d). `macro` is its macro name, "" when it is written inline.
@@ -75,10 +80,23 @@ struct MixtureElem {
   MixPdfPtr pdf;
 };
 
-// The mixture of one stream of one state.
+// The mixture of one stream of one state. In a tied-mixture set `mix`
+// holds the stream's weights over its pool (pdf m = the pool's Gaussian m);
+// in a discrete set `mix` is empty and `dprob` holds one scaled log
+// probability per VQ symbol.
 struct StreamElem {
   std::vector<MixtureElem> mix;   // mixture m (1-based in files) at m-1
+  std::vector<short> dprob;       // DISCRETEHS: symbol m (1-based) at m-1
   int num_mix() const { return static_cast<int>(mix.size()); }
+  // Components as HTK's nMix counts them (<NumMixes>): mixtures or symbols.
+  int num_components() const { return dprob.empty() ? num_mix() : static_cast<int>(dprob.size()); }
+};
+
+// The Gaussians a tied-mixture stream shares (HTK TMixRec): macros
+// ~m "NAME1" .. "NAMEM" named after the <TMix> generic name.
+struct TiedPool {
+  std::string name;
+  std::vector<MixPdfPtr> mixes;   // pool Gaussian m (1-based) at m-1
 };
 
 // An emitting state (HTK StateInfo, macro ~s).
@@ -168,6 +186,8 @@ class HmmSet {
  public:
   HmmOptions opts;
   HSetKind kind = HSetKind::Plain;
+  // TIEDHS: the pool of stream s (1-based) at s-1; empty otherwise.
+  std::vector<TiedPool> tied_pools;
   bool allow_tee = false;     // HTK allowTMods: keep entry->exit transitions
   std::vector<MmfFile> mmfs;
   // The MMF (fidx) that macros and models made by editing belong to: 0 (a

@@ -68,6 +68,9 @@ double state_log_prob(const HmmOptions& opts, const StateInfo& si, const float* 
 }
 
 CompiledHmmSet::CompiledHmmSet(const HmmSet& hs) : vec_size_(hs.opts.vec_size) {
+  // Their streams need the frame's VQ symbols or pool (tied_discrete.h).
+  if (hs.kind == HSetKind::Tied || hs.kind == HSetKind::Discrete)
+    raise(7071, "CompiledHmmSet: tied-mixture and discrete HMM sets are not supported by this tool yet");
   states_.resize(hs.num_states_indexed() + 1);
   gauss_.resize(hs.num_mix_indexed() + 1);
   std::vector<bool> state_done(states_.size(), false);

@@ -278,9 +278,10 @@ TEST(MmfErrors, MissingFiles) {
 TEST(MmfErrors, UnsupportedFeaturesAreNamed) {
   Case c;
   EXPECT_EQ(Case::inner(c.load(std::string(kOpts) + "~x \"t\" <XFORM> 2 2 1 0 0 1\n" + kModel)).code, 7037);
-  Case d;
+  Case d;  // <TMix> is read (test_mmf_tiedmix.cpp); its pool must exist
   HtkError e = d.load(std::string(kOpts) + replace(kModel, "<MEAN> 2 0 0\n<VARIANCE> 2 1 1", "<TMIX> \"cb\" 1.0"));
-  EXPECT_NE(Case::inner(e).text.find("not supported"), std::string::npos) << e.what();
+  EXPECT_EQ(Case::inner(e).code, 7035) << e.what();
+  EXPECT_NE(Case::inner(e).text.find("GetTiedMixtures: Unknown tied mix macro name cb1"), std::string::npos) << e.what();
 }
 
 TEST(MmfErrors, TruncatedBinaryFile) {
