@@ -39,3 +39,23 @@ TEST(HHEdTied, UnimplementedConversionsFailAsHtk) {
   EXPECT_EQ(r.status, 2632 % 256);
   EXPECT_NE(r.out.find("SetHSetKindCommand: Unknown HMMSet kind FOO"), std::string::npos) << r.out;
 }
+
+// Decoding and training of these sets are not implemented yet: the tools
+// stop with a clear error instead of a wrong result.
+TEST(TiedDiscreteSets, HViteAndHERestRefuseThem) {
+  TempDir d;
+  const std::string demo = source("tests/golden/htkdemo/demo");
+  run("printf 'TARGETKIND = MFCC_E_D\\n' > c.conf", d.path());
+  for (const char* mmf : {"disc.mmf", "tied.mmf"}) {
+    RunResult r = run(tool("HVite") + " -C c.conf -H " + data(mmf) + " -w " + demo + "/networks/monLattice -i out.mlf " +
+                          demo + "/lists/bcpvocab " + demo + "/lists/bcplist " + demo + "/data/test/te1.mfc 2>&1",
+                      d.path());
+    EXPECT_EQ(r.status, 7071 % 256) << mmf;
+    EXPECT_NE(r.out.find("tied-mixture and discrete HMM sets are not supported"), std::string::npos) << r.out;
+  }
+  RunResult r = run(tool("HERest") + " -C c.conf -H " + data("tied.mmf") + " -M . -L " + demo + "/labels/bcplabs/mon " +
+                        demo + "/lists/bcplist " + demo + "/data/train/tr1.mfc 2>&1",
+                    d.path());
+  EXPECT_EQ(r.status, 7399 % 256);
+  EXPECT_NE(r.out.find("HERest: tied-mixture and discrete HMM sets are not supported"), std::string::npos) << r.out;
+}
