@@ -39,31 +39,6 @@ namespace {
 
 constexpr int kDim = 33;
 
-struct ProcessRun {
-  int status = -1;
-  double seconds = 0;
-  long peak_kb = 0;  // the largest resident set of the command's processes
-};
-
-// Runs a shell command and measures it: wait4 gives the peak RSS of that
-// child (and of what it waited for), where std::system would not.
-ProcessRun run_process(const std::string& cmd) {
-  ProcessRun r;
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  int st = 0;
-  struct rusage ru {};
-  if (pid > 0 && ::wait4(pid, &st, 0, &ru) == pid) {
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-    r.peak_kb = ru.ru_maxrss;
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
-}
 
 struct Proto {
   std::string name;
@@ -129,6 +104,32 @@ std::string mmf_text(const std::vector<Proto>& protos, double var) {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct ProcessRun {
+  int status = -1;
+  double seconds = 0;
+  long peak_kb = 0;  // the largest resident set of the command's processes
+};
+
+// Runs a shell command and measures it: wait4 gives the peak RSS of that
+// child (and of what it waited for), where std::system would not.
+ProcessRun run_process(const std::string& cmd) {
+  ProcessRun r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int st = 0;
+  struct rusage ru {};
+  if (pid > 0 && ::wait4(pid, &st, 0, &ru) == pid) {
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+    r.peak_kb = ru.ru_maxrss;
+  }
+  r.seconds = seconds_since(t0);
+  return r;
 }
 
 }  // namespace

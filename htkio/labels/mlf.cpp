@@ -243,14 +243,14 @@ void LabelStore::add_mlf(const std::string& path) {
   if (in.peek() == std::ifstream::traits_type::eof())
     raise(6513, "LoadMasterFile: MLF file " + path + " is empty");
   const auto mlf = static_cast<uint32_t>(impl_->paths.size());
-  const size_t first_added = impl_->entries.size(), first_subdir = impl_->subdirs.size();
+  const size_t first_added = impl_->entries.size(), first_subdir = impl_->subdirs.size(),
+               first_name = impl_->names.size();
   uint64_t pos = 0;
   int line_no = 0;
   bool in_entry = false;
   auto where = [&] { return strf("line %d of %s", line_no, path.c_str()); };
   auto undo = [&] {  // a failed MLF leaves the store as it was
-    impl_->names.resize(first_added < impl_->entries.size() ? impl_->entries[first_added].name_at
-                                                            : impl_->names.size());
+    impl_->names.resize(first_name);
     impl_->entries.resize(first_added);
     impl_->subdirs.resize(first_subdir);
   };
